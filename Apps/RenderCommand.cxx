@@ -1,0 +1,507 @@
+// scanshade render: one scene rendered by vtkScanlineShade into a PNG or VTI file.
+// scanshade demo:   the lecture's comparison, flat / Gouraud / Phong on a coarse and a fine sphere.
+#include "CommandLine.h"
+#include "Commands.h"
+#include "ImageIO.h"
+#include "VtkErrors.h"
+
+#include "vtkScanlineShade.h"
+
+#include <vtkCamera.h>
+#include <vtkCubeSource.h>
+#include <vtkImageData.h>
+#include <vtkLight.h>
+#include <vtkNew.h>
+#include <vtkOBJReader.h>
+#include <vtkPLYReader.h>
+#include <vtkParametricFunctionSource.h>
+#include <vtkParametricTorus.h>
+#include <vtkPlaneSource.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataReader.h>
+#include <vtkRenderer.h>
+#include <vtkSTLReader.h>
+#include <vtkSmartPointer.h>
+#include <vtkSphereSource.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <sys/stat.h>
+#include <vector>
+
+namespace scanshade::app
+{
+namespace
+{
+
+struct LightOption
+{
+  bool Positional;
+  std::array<double, 3> Vector; // position, or the direction the light travels
+  double Intensity;
+};
+
+struct RenderOptions
+{
+  std::string Input;
+  std::string Source = "sphere";
+  int Resolution = 64;
+  std::array<int, 2> Size = { 512, 512 };
+  std::string Mode = "phong";
+  std::string Interpolation = "perspective";
+  std::optional<std::array<double, 3>> CameraPosition, FocalPoint, ViewUp;
+  std::optional<double> ViewAngle;
+  std::vector<LightOption> Lights;
+  double Ambient = 0.1;
+  double Kd = 0.7;
+  double Ks = 0.3;
+  double Shininess = 30.0;
+  std::string AttenuationLaw = "none";
+  double AttenuationK = 1.0;
+  std::string Normals = "input";
+  double Background = 0.0;
+  bool Clamp = true;
+  int Threads = 0;
+  int Repeat = 1;
+  bool Stats = false;
+  std::string Output;
+};
+
+std::array<double, 3> Vector3(const std::string& text, const std::string& option)
+{
+  std::array<double, 4> values{};
+  ParseNumberList(text, option, false, values);
+  return { values[0], values[1], values[2] };
+}
+
+LightOption ParseLight(const std::string& text, const std::string& option, bool positional)
+{
+  std::array<double, 4> values{ 0.0, 0.0, 0.0, 1.0 };
+  ParseNumberList(text, option, true, values);
+  if (values[3] < 0.0)
+  {
+    throw UsageError(option + " intensity must not be negative, got " + text);
+  }
+  if (!positional && values[0] == 0.0 && values[1] == 0.0 && values[2] == 0.0)
+  {
+    throw UsageError(option + " needs a non-zero direction");
+  }
+  return { positional, { values[0], values[1], values[2] }, values[3] };
+}
+
+RenderOptions ParseRenderOptions(int argc, char** argv, int first, bool needOutput)
+{
+  RenderOptions o;
+  ArgumentCursor args(argc, argv, first);
+  bool sourceGiven = false;
+  while (!args.Done())
+  {
+    const std::string option = args.Next();
+    if (option == "--input")
+      o.Input = args.Value(option);
+    else if (option == "--source")
+    {
+      o.Source = ParseChoice(args.Value(option), option, { "sphere", "torus", "cube", "plane" });
+      sourceGiven = true;
+    }
+    else if (option == "--resolution")
+      o.Resolution = ParseInteger(args.Value(option), option, 3, 20000);
+    else if (option == "--size")
+      o.Size = ParseImageSize(args.Value(option), option);
+    else if (option == "--mode")
+      o.Mode = ParseChoice(args.Value(option), option, { "flat", "gouraud", "phong" });
+    else if (option == "--interpolation")
+      o.Interpolation = ParseChoice(args.Value(option), option, { "perspective", "screen" });
+    else if (option == "--camera-position")
+      o.CameraPosition = Vector3(args.Value(option), option);
+    else if (option == "--focal-point")
+      o.FocalPoint = Vector3(args.Value(option), option);
+    else if (option == "--view-up")
+      o.ViewUp = Vector3(args.Value(option), option);
+    else if (option == "--view-angle")
+    {
+      o.ViewAngle = ParseNumber(args.Value(option), option);
+      if (!(*o.ViewAngle > 0.0 && *o.ViewAngle < 180.0))
+        throw UsageError("--view-angle must lie strictly between 0 and 180 degrees");
+    }
+    else if (option == "--light")
+      o.Lights.push_back(ParseLight(args.Value(option), option, true));
+    else if (option == "--directional-light")
+      o.Lights.push_back(ParseLight(args.Value(option), option, false));
+    else if (option == "--ambient")
+      o.Ambient = ParseNumber(args.Value(option), option);
+    else if (option == "--kd")
+      o.Kd = ParseNumber(args.Value(option), option);
+    else if (option == "--ks")
+      o.Ks = ParseNumber(args.Value(option), option);
+    else if (option == "--shininess")
+      o.Shininess = ParseNumber(args.Value(option), option);
+    else if (option == "--attenuation")
+      o.AttenuationLaw =
+        ParseChoice(args.Value(option), option, { "none", "lecture", "inverse-square" });
+    else if (option == "--attenuation-k")
+      o.AttenuationK = ParseNumber(args.Value(option), option);
+    else if (option == "--normals")
+      o.Normals = ParseChoice(args.Value(option), option, { "input", "averaged", "face" });
+    else if (option == "--background")
+      o.Background = ParseNumber(args.Value(option), option);
+    else if (option == "--no-clamp")
+      o.Clamp = false;
+    else if (option == "--threads")
+      o.Threads = ParseInteger(args.Value(option), option, 0, 1024);
+    else if (option == "--repeat")
+      o.Repeat = ParseInteger(args.Value(option), option, 1, 100000);
+    else if (option == "--stats")
+      o.Stats = true;
+    else if (option == "-o" || option == "--output")
+      o.Output = args.Value(option);
+    else
+      throw UsageError("unknown option '" + option + "' (see scanshade render --help)");
+  }
+  for (const auto& [name, value] :
+    { std::pair<const char*, double>{ "--ambient", o.Ambient }, { "--kd", o.Kd }, { "--ks", o.Ks },
+      { "--shininess", o.Shininess }, { "--attenuation-k", o.AttenuationK } })
+  {
+    if (value < 0.0)
+      throw UsageError(std::string(name) + " must not be negative");
+  }
+  if (!o.Input.empty() && sourceGiven)
+    throw UsageError("give --input or --source, not both");
+  if (needOutput && o.Output.empty())
+    throw UsageError("no output file: add -o OUT.png or -o OUT.vti");
+  if (!o.Output.empty() && !HasExtension(o.Output, ".png") && !HasExtension(o.Output, ".vti"))
+    throw UsageError("the output must end in .png or .vti: '" + o.Output + "'");
+  return o;
+}
+
+template <class Reader>
+vtkSmartPointer<vtkPolyData> ReadWith(const std::string& path)
+{
+  vtkNew<Reader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkSmartPointer<vtkPolyData> output = reader->GetOutput();
+  if (reader->GetErrorCode() != 0)
+    throw RunError("cannot read '" + path + "'");
+  return output;
+}
+
+vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
+{
+  struct stat info;
+  if (::stat(path.c_str(), &info) != 0 || !S_ISREG(info.st_mode) || !std::ifstream(path).good())
+    throw RunError("cannot open '" + path + "'");
+  vtkSmartPointer<vtkPolyData> mesh;
+  if (HasExtension(path, ".vtp"))
+    mesh = ReadWith<vtkXMLPolyDataReader>(path);
+  else if (HasExtension(path, ".vtk"))
+    mesh = ReadWith<vtkPolyDataReader>(path);
+  else if (HasExtension(path, ".stl"))
+    mesh = ReadWith<vtkSTLReader>(path);
+  else if (HasExtension(path, ".ply"))
+    mesh = ReadWith<vtkPLYReader>(path);
+  else if (HasExtension(path, ".obj"))
+    mesh = ReadWith<vtkOBJReader>(path);
+  else
+    throw UsageError("unknown mesh format '" + path + "' (vtp, vtk, stl, ply or obj)");
+  return mesh;
+}
+
+vtkSmartPointer<vtkPolyData> BuiltInSource(const std::string& source, int resolution)
+{
+  vtkSmartPointer<vtkPolyData> mesh;
+  if (source == "sphere")
+  {
+    vtkNew<vtkSphereSource> sphere; // VTK's defaults: centre 0, radius 0.5, analytic normals
+    sphere->SetThetaResolution(resolution);
+    sphere->SetPhiResolution(resolution);
+    sphere->Update();
+    mesh = sphere->GetOutput();
+  }
+  else if (source == "torus")
+  {
+    vtkNew<vtkParametricTorus> torus; // ring radius 1, cross-section radius 0.5
+    vtkNew<vtkParametricFunctionSource> surface;
+    surface->SetParametricFunction(torus);
+    surface->SetUResolution(resolution);
+    surface->SetVResolution(resolution);
+    surface->GenerateTextureCoordinatesOn();
+    surface->Update();
+    mesh = surface->GetOutput();
+  }
+  else if (source == "cube")
+  {
+    vtkNew<vtkCubeSource> cube; // unit cube at the origin, one normal per face
+    cube->Update();
+    mesh = cube->GetOutput();
+  }
+  else
+  {
+    vtkNew<vtkPlaneSource> plane; // unit square in z = 0, normal +z
+    plane->SetResolution(resolution, resolution);
+    plane->Update();
+    mesh = plane->GetOutput();
+  }
+  return mesh;
+}
+
+// A camera built from the options, starting from VTK's reset camera on the bounds.
+vtkSmartPointer<vtkCamera> MakeCamera(const RenderOptions& o, vtkPolyData* mesh)
+{
+  if (!o.CameraPosition && !o.FocalPoint && !o.ViewUp && !o.ViewAngle)
+    return nullptr; // vtkScanlineShade resets its own camera on the bounds
+  auto camera = vtkSmartPointer<vtkCamera>::New();
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetAspect(double(o.Size[0]) / o.Size[1], 1.0);
+  renderer->SetActiveCamera(camera);
+  double bounds[6];
+  mesh->GetBounds(bounds);
+  if (o.ViewAngle)
+    camera->SetViewAngle(*o.ViewAngle);
+  renderer->ResetCamera(bounds);
+  if (o.FocalPoint)
+    camera->SetFocalPoint(o.FocalPoint->data());
+  if (o.CameraPosition)
+    camera->SetPosition(o.CameraPosition->data());
+  if (o.ViewUp)
+    camera->SetViewUp(o.ViewUp->data());
+  const double* p = camera->GetPosition();
+  const double* f = camera->GetFocalPoint();
+  if (p[0] == f[0] && p[1] == f[1] && p[2] == f[2])
+    throw UsageError("the camera position and the focal point coincide");
+  camera->OrthogonalizeViewUp();
+  renderer->ResetCameraClippingRange(bounds);
+  return camera;
+}
+
+void Configure(vtkScanlineShade* shade, const RenderOptions& o)
+{
+  shade->SetImageSize(o.Size[0], o.Size[1]);
+  shade->SetShadingMode(o.Mode == "flat" ? VTK_FLAT
+      : o.Mode == "gouraud"              ? VTK_GOURAUD
+                                         : VTK_PHONG);
+  shade->SetPerspectiveCorrect(o.Interpolation == "perspective");
+  shade->SetAmbient(o.Ambient);
+  shade->SetDiffuse(o.Kd);
+  shade->SetSpecular(o.Ks);
+  shade->SetSpecularPower(o.Shininess);
+  shade->SetAttenuationMode(o.AttenuationLaw == "lecture" ? vtkScanlineShade::ATTENUATION_LECTURE
+      : o.AttenuationLaw == "inverse-square" ? vtkScanlineShade::ATTENUATION_INVERSE_SQUARE
+                                             : vtkScanlineShade::ATTENUATION_NONE);
+  shade->SetAttenuationK(o.AttenuationK);
+  shade->SetNormalsSource(o.Normals == "averaged" ? vtkScanlineShade::NORMALS_AVERAGED
+      : o.Normals == "face"                       ? vtkScanlineShade::NORMALS_FACE
+                                                  : vtkScanlineShade::NORMALS_INPUT);
+  shade->SetBackground(o.Background);
+  shade->SetClampIntensity(o.Clamp);
+  shade->SetNumberOfThreads(o.Threads);
+  for (const LightOption& l : o.Lights)
+  {
+    vtkNew<vtkLight> light;
+    light->SetLightTypeToSceneLight();
+    light->SetIntensity(l.Intensity);
+    if (l.Positional)
+    {
+      light->PositionalOn();
+      light->SetConeAngle(180.0); // a point light, not VTK's default 30-degree spot
+      light->SetPosition(l.Vector.data());
+      light->SetFocalPoint(0.0, 0.0, 0.0);
+    }
+    else
+    {
+      // vtkLight's direction is focal point minus position.
+      light->PositionalOff();
+      light->SetPosition(-l.Vector[0], -l.Vector[1], -l.Vector[2]);
+      light->SetFocalPoint(0.0, 0.0, 0.0);
+    }
+    shade->AddLight(light);
+  }
+}
+
+double Median(std::vector<double> values)
+{
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+struct RenderResult
+{
+  std::vector<double> Milliseconds;
+  std::array<std::vector<double>, 4> StageMilliseconds;
+};
+
+vtkSmartPointer<vtkPolyData> LoadMesh(const RenderOptions& o)
+{
+  vtkSmartPointer<vtkPolyData> mesh =
+    o.Input.empty() ? BuiltInSource(o.Source, o.Resolution) : ReadMesh(o.Input);
+  if (!mesh || mesh->GetNumberOfPolys() + mesh->GetNumberOfStrips() == 0)
+    throw RunError("the mesh has no polygons or strips to render");
+  return mesh;
+}
+
+// Renders o.Repeat times; the image stays in shade's output.
+RenderResult Render(
+  vtkScanlineShade* shade, vtkPolyData* mesh, const RenderOptions& o, CapturingOutputWindow* errors)
+{
+  Configure(shade, o);
+  shade->SetCamera(MakeCamera(o, mesh));
+  shade->SetInputData(mesh);
+  RenderResult result;
+  for (int r = 0; r < o.Repeat; ++r)
+  {
+    shade->Modified();
+    errors->Clear();
+    const auto start = std::chrono::steady_clock::now();
+    shade->Update();
+    const auto end = std::chrono::steady_clock::now();
+    vtkImageData* image = shade->GetOutput();
+    if (!errors->GetLastError().empty() || image->GetNumberOfPoints() == 0)
+      throw RunError(errors->GetLastError().empty() ? "rendering failed" : errors->GetLastError());
+    result.Milliseconds.push_back(std::chrono::duration<double, std::milli>(end - start).count());
+    double stages[4];
+    shade->GetLastStageMilliseconds(stages);
+    for (int k = 0; k < 4; ++k)
+      result.StageMilliseconds[k].push_back(stages[k]);
+  }
+  return result;
+}
+
+std::string StatsJson(vtkScanlineShade* shade, const RenderOptions& o, const RenderResult& r)
+{
+  std::ostringstream json;
+  json << std::fixed << std::setprecision(3);
+  json << "{\"render_ms_median\": " << Median(r.Milliseconds)
+       << ", \"render_ms_min\": " << *std::min_element(r.Milliseconds.begin(), r.Milliseconds.end())
+       << ", \"repeat\": " << o.Repeat;
+  const char* stageNames[4] = { "setup_ms", "binning_ms", "raster_ms", "shading_ms" };
+  for (int k = 0; k < 4; ++k)
+    json << ", \"" << stageNames[k] << "\": " << Median(r.StageMilliseconds[k]);
+  json << ", \"triangles\": " << shade->GetLastNumberOfTriangles()
+       << ", \"pixels_shaded\": " << shade->GetLastNumberOfShadedPixels()
+       << ", \"threads\": " << shade->GetLastNumberOfThreads() << ", \"width\": " << o.Size[0]
+       << ", \"height\": " << o.Size[1] << ", \"mode\": \"" << o.Mode << "\", \"interpolation\": \""
+       << o.Interpolation << "\", \"terms\": [";
+  std::istringstream terms(shade->GetLastTerms());
+  std::string term;
+  for (bool first = true; std::getline(terms, term, ','); first = false)
+    json << (first ? "" : ", ") << "\"" << term << "\"";
+  json << "], \"kernel\": \"" << shade->GetLastKernel() << "\"}";
+  return json.str();
+}
+
+} // namespace
+
+void PrintRenderHelp()
+{
+  std::cout <<
+    R"(usage: scanshade render [options] -o OUT.(png|vti)
+
+Renders a mesh on the CPU with the lecture's flat, Gouraud or Phong shading.
+
+Scene
+  --input FILE              a mesh: .vtp .vtk .stl .ply .obj
+  --source NAME             sphere (default) | torus | cube | plane, with VTK's defaults
+  --resolution N            tessellation of the source (default 64; sphere: theta and phi)
+Image and camera
+  --size WxH                image size in pixels (default 512x512; cap 16384x16384)
+  --camera-position x,y,z   --focal-point x,y,z   --view-up x,y,z   --view-angle DEG
+                            (default: VTK's reset camera on the bounds, looking down -z)
+Shading
+  --mode flat|gouraud|phong            (default phong)
+  --interpolation perspective|screen   perspective-correct or the lecture's 2D shortcut
+  --normals input|averaged|face        vertex normals for Gouraud/Phong (default input)
+Lights (with none, a headlight)
+  --light x,y,z[,I]              positional light at x,y,z of intensity I (default 1)
+  --directional-light dx,dy,dz[,I]  a light travelling along dx,dy,dz
+  --attenuation none|lecture|inverse-square   positional lights: 1, 1/(K+d), 1/d^2 (default none)
+  --attenuation-k K              the lecture's K (default 1)
+Material (I = ambient + sum Ii [kd n.s + ks (v.r)^t] att)
+  --ambient A   the product Ia*ka (default 0.1)      --kd KD      (default 0.7)
+  --ks KS       (default 0.3)                        --shininess T (default 30)
+Output
+  --background B    background intensity (default 0)
+  --no-clamp        keep intensities above 1 (VTI output; PNG always clamps)
+  --threads N       rendering threads (default: vtkSMPTools' default, VTK_SMP_MAX_THREADS)
+  --repeat N        render N times (for timing)
+  --stats           print one JSON line of figures as the last line of stdout
+  -o OUT            .png (8-bit grey) or .vti (Intensity, Depth, Mask as float/uint8)
+)";
+}
+
+int RunRender(int argc, char** argv)
+{
+  const RenderOptions o = ParseRenderOptions(argc, argv, 2, true);
+  CapturingOutputWindow* errors = CapturingOutputWindow::Install();
+  vtkSmartPointer<vtkPolyData> mesh = LoadMesh(o);
+  vtkNew<vtkScanlineShade> shade;
+  const RenderResult result = Render(shade, mesh, o, errors);
+  WriteImage(shade->GetOutput(), o.Output);
+  std::cout << "wrote " << o.Output << " (" << o.Size[0] << "x" << o.Size[1] << ", " << o.Mode
+            << ", " << shade->GetLastNumberOfTriangles() << " triangles, " << std::fixed
+            << std::setprecision(2) << Median(result.Milliseconds) << " ms median of " << o.Repeat
+            << ")\n";
+  if (o.Stats)
+    std::cout << StatsJson(shade, o, result) << std::endl;
+  return 0;
+}
+
+int RunDemo(int argc, char** argv)
+{
+  std::string directory = "scanshade-demo";
+  std::array<int, 2> size = { 800, 800 };
+  ArgumentCursor args(argc, argv, 2);
+  while (!args.Done())
+  {
+    const std::string option = args.Next();
+    if (option == "--output-dir")
+      directory = args.Value(option);
+    else if (option == "--size")
+      size = ParseImageSize(args.Value(option), option);
+    else
+      throw UsageError("unknown option '" + option + "' (demo takes --output-dir DIR, --size WxH)");
+  }
+  ::mkdir(directory.c_str(), 0755);
+  struct stat info;
+  if (::stat(directory.c_str(), &info) != 0 || !S_ISDIR(info.st_mode))
+    throw RunError("cannot create the directory '" + directory + "'");
+  CapturingOutputWindow* errors = CapturingOutputWindow::Install();
+  std::cout << "The lecture's comparison: a sphere lit by a positional light above left, "
+               "ambient 0.1, kd 0.7, ks 0.3, t 30, "
+            << size[0] << "x" << size[1] << " pixels\n";
+  for (int resolution : { 12, 96 })
+  {
+    for (const char* mode : { "flat", "gouraud", "phong" })
+    {
+      RenderOptions o;
+      o.Source = "sphere";
+      o.Resolution = resolution;
+      o.Size = size;
+      o.Mode = mode;
+      o.Repeat = 5;
+      // From the side, so the coarse sphere's latitude bands show their Mach bands.
+      o.CameraPosition = std::array<double, 3>{ 1.2, -2.2, 1.0 };
+      o.FocalPoint = std::array<double, 3>{ 0.0, 0.0, 0.0 };
+      o.ViewUp = std::array<double, 3>{ 0.0, 0.0, 1.0 };
+      o.Lights.push_back({ true, { -1.5, -2.0, 3.0 }, 1.0 });
+      o.Output = directory + "/sphere-" + std::to_string(resolution) + "-" + mode + ".png";
+      vtkNew<vtkScanlineShade> shade;
+      const RenderResult result = Render(shade, LoadMesh(o), o, errors);
+      WriteImage(shade->GetOutput(), o.Output);
+      std::cout << "  " << std::left << std::setw(40) << o.Output << std::right << std::setw(7)
+                << shade->GetLastNumberOfTriangles() << " triangles  " << std::fixed
+                << std::setprecision(2) << std::setw(8) << Median(result.Milliseconds)
+                << " ms (median of 5)\n";
+    }
+  }
+  return 0;
+}
+
+} // namespace scanshade::app

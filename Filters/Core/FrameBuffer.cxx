@@ -1,0 +1,21 @@
+#include "FrameBuffer.h"
+
+namespace scanshade
+{
+
+bool FrameBuffer::Resize(int width, int height)
+{
+  if (width <= 0 || height <= 0 || std::size_t(width) * std::size_t(height) > kMaxPixels)
+  {
+    return false;
+  }
+  this->Width = width;
+  this->Height = height;
+  const std::size_t count = this->GetNumberOfPixels();
+  this->Intensity.resize(count);
+  this->Depth.resize(count);
+  this->Mask.resize(count);
+  return true;
+}
+
+} // namespace scanshade

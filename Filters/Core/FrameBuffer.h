@@ -1,0 +1,30 @@
+// The image the core renders into. Row 0 is the bottom row and x varies fastest, as
+// vtkImageData stores it. Buffers grow but never shrink, so rendering frame after frame at one
+// size allocates nothing.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace scanshade
+{
+
+/// The largest image the core accepts: 16384 x 16384 pixels. Rendering keeps about 21 bytes
+/// per pixel (intensity, depth, mask and the visibility buffer), so this is about 5.6 GB.
+constexpr std::size_t kMaxPixels = std::size_t(16384) * 16384;
+
+struct FrameBuffer
+{
+  int Width = 0;
+  int Height = 0;
+  std::vector<float> Intensity;   // the model's value, clamped to [0,1] unless asked not to
+  std::vector<float> Depth;       // eye-space distance along the view direction, +inf on background
+  std::vector<std::uint8_t> Mask; // 1 where a facet covers the pixel centre
+
+  /// False (and nothing changed) when the size is not positive or exceeds kMaxPixels.
+  bool Resize(int width, int height);
+  std::size_t GetNumberOfPixels() const { return std::size_t(this->Width) * this->Height; }
+};
+
+} // namespace scanshade

@@ -1,0 +1,133 @@
+#include "Illumination.h"
+
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace scanshade
+{
+
+IlluminationModel::IlluminationModel(
+  const Material& material, const std::vector<Light>& lights, const glm::dvec3& eye)
+  : Ambient(static_cast<float>(material.ambient))
+  , Diffuse(static_cast<float>(material.diffuse))
+  , Specular(static_cast<float>(material.specular))
+  , Shininess(static_cast<float>(material.shininess))
+{
+  for (const Light& light : lights)
+  {
+    if (!(light.intensity > 0.0))
+    {
+      continue; // a switched-off light adds nothing; negative intensities are refused upstream
+    }
+    PreparedLight prepared{};
+    prepared.positional = light.positional;
+    prepared.intensity = static_cast<float>(light.intensity);
+    glm::dvec3 axis = light.direction;
+    const double axisLength = glm::length(axis);
+    axis = axisLength > 0.0 ? axis / axisLength : glm::dvec3(0.0, 0.0, -1.0);
+    if (light.positional)
+    {
+      prepared.position = glm::vec3(light.position - eye);
+      prepared.attenuated = !light.attenuation.IsNone();
+      prepared.a0 = static_cast<float>(light.attenuation.constant);
+      prepared.a1 = static_cast<float>(light.attenuation.linear);
+      prepared.a2 = static_cast<float>(light.attenuation.quadratic);
+      // VTK: a positional light with a cone angle below 90 degrees is a spot light.
+      prepared.spot = light.coneAngleDegrees < 90.0;
+      prepared.spotAxis = glm::vec3(axis);
+      prepared.spotCosCutoff = static_cast<float>(std::cos(glm::radians(light.coneAngleDegrees)));
+      prepared.spotExponent = static_cast<float>(light.spotExponent);
+    }
+    else
+    {
+      prepared.towardsLight = glm::vec3(-axis);
+    }
+    this->Lights.push_back(prepared);
+  }
+}
+
+bool IlluminationModel::UsesAttenuation() const
+{
+  return std::any_of(this->Lights.begin(), this->Lights.end(),
+    [](const PreparedLight& light) { return light.attenuated || light.spot; });
+}
+
+bool IlluminationModel::HasPositionalLight() const
+{
+  return std::any_of(this->Lights.begin(), this->Lights.end(),
+    [](const PreparedLight& light) { return light.positional; });
+}
+
+std::vector<std::string> IlluminationModel::Terms() const
+{
+  std::vector<std::string> terms;
+  if (this->Ambient != 0.0f)
+  {
+    terms.emplace_back("ambient");
+  }
+  if (this->Diffuse != 0.0f && !this->Lights.empty())
+  {
+    terms.emplace_back("diffuse");
+  }
+  if (this->UsesSpecular())
+  {
+    terms.emplace_back("specular");
+  }
+  if (this->UsesAttenuation())
+  {
+    terms.emplace_back("attenuation");
+  }
+  return terms;
+}
+
+float IlluminationModel::Evaluate(const glm::vec3& p, const glm::vec3& n, const glm::vec3& v) const
+{
+  float intensity = this->Ambient;
+  for (const PreparedLight& light : this->Lights)
+  {
+    glm::vec3 s = light.towardsLight;
+    float attenuation = 1.0f;
+    if (light.positional)
+    {
+      const glm::vec3 toLight = light.position - p;
+      const float d = glm::length(toLight);
+      // A light exactly on the surface has no direction: take the normal (full diffuse), so the
+      // limit of the model as the light approaches along the normal.
+      s = d > 0.0f ? toLight / d : n;
+      if (light.attenuated)
+      {
+        const float denominator = light.a0 + d * (light.a1 + d * light.a2);
+        attenuation = 1.0f / std::max(denominator, static_cast<float>(kMinAttenuationDenominator));
+      }
+      if (light.spot)
+      {
+        const float spotCos = -glm::dot(s, light.spotAxis);
+        if (spotCos < light.spotCosCutoff)
+        {
+          continue;
+        }
+        attenuation *= std::pow(spotCos, light.spotExponent);
+      }
+    }
+    const float ns = glm::dot(n, s);
+    if (!(ns > 0.0f))
+    {
+      continue; // no diffuse and no highlight through the back of the surface
+    }
+    float term = this->Diffuse * ns;
+    if (this->Specular > 0.0f)
+    {
+      const glm::vec3 r = (2.0f * ns) * n - s;
+      // pow of a value in [0,1]: underflows to 0 for huge t, never NaN; pow(0, 0) = 1.
+      const float vr = std::min(std::max(glm::dot(v, r), 0.0f), 1.0f);
+      term += this->Specular * std::pow(vr, this->Shininess);
+    }
+    intensity += light.intensity * attenuation * term;
+  }
+  return intensity;
+}
+
+} // namespace scanshade

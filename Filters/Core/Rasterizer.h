@@ -1,0 +1,119 @@
+// The lecture's scanline algorithm: a triangle's edges are walked scanline by scanline and each
+// scanline's span is filled left to right.
+//
+// Conventions (DESIGN.md §2): window coordinates, pixel (i, j) covers [i, i+1) x [j, j+1) and is
+// sampled at its centre (i + 0.5, j + 0.5); row 0 is the bottom row.
+//
+// Fill rule: an edge is active on the rows whose centres y satisfy yLo <= y < yHi, and a span
+// takes the pixel centres x with xLeft <= x < xRight. A centre on an edge shared by two
+// triangles therefore belongs to exactly one of them, provided both compute the edge's x the
+// same way: the edge is always evaluated from its lower end, with the same operations, so the
+// two results are bit-identical (the build uses -ffp-contract=off to keep them so).
+#pragma once
+
+#include <glm/vec2.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace scanshade
+{
+
+/// Index of the first pixel whose centre (index + 0.5) is >= coordinate, clamped to
+/// [lowest, highest] so that off-screen and huge coordinates never overflow an integer.
+inline int FirstCentreAtOrAfter(double coordinate, int lowest, int highest)
+{
+  const double index = std::ceil(coordinate - 0.5);
+  if (!(index > lowest)) // also catches NaN
+  {
+    return lowest;
+  }
+  return index < highest ? static_cast<int>(index) : highest;
+}
+
+namespace detail
+{
+struct ScanEdge
+{
+  double XLow;
+  double YLow;
+  double Slope; // dx/dy
+  int RowBegin;
+  int RowEnd;
+
+  ScanEdge(const glm::dvec2& a, const glm::dvec2& b, int rowLimitBegin, int rowLimitEnd)
+  {
+    const glm::dvec2& low = a.y <= b.y ? a : b;
+    const glm::dvec2& high = a.y <= b.y ? b : a;
+    this->XLow = low.x;
+    this->YLow = low.y;
+    this->RowBegin = FirstCentreAtOrAfter(low.y, rowLimitBegin, rowLimitEnd);
+    this->RowEnd = FirstCentreAtOrAfter(high.y, rowLimitBegin, rowLimitEnd);
+    this->Slope = high.y > low.y ? (high.x - low.x) / (high.y - low.y) : 0.0;
+  }
+  double XAt(double y) const { return this->XLow + (y - this->YLow) * this->Slope; }
+};
+} // namespace detail
+
+/// Twice the signed area of a window-space triangle: positive when counter-clockwise (front
+/// facing in VTK's and OpenGL's convention, y up).
+inline double SignedArea2(const glm::dvec2 v[3])
+{
+  return (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[2].x - v[0].x) * (v[1].y - v[0].y);
+}
+
+/// Calls span(row, columnBegin, columnEnd) for every non-empty span of the triangle within rows
+/// [rowBegin, rowEnd) and columns [0, width), bottom row first. Zero-area and non-finite
+/// triangles produce nothing.
+template <class SpanFunction>
+void ScanTriangle(const glm::dvec2 v[3], int rowBegin, int rowEnd, int width, SpanFunction&& span)
+{
+  const double area2 = SignedArea2(v);
+  if (!(area2 != 0.0) || !std::isfinite(area2))
+  {
+    return;
+  }
+  // Sort by y: bottom, middle, top.
+  int order[3] = { 0, 1, 2 };
+  if (v[order[1]].y < v[order[0]].y)
+    std::swap(order[0], order[1]);
+  if (v[order[2]].y < v[order[1]].y)
+    std::swap(order[1], order[2]);
+  if (v[order[1]].y < v[order[0]].y)
+    std::swap(order[0], order[1]);
+  const glm::dvec2& bottom = v[order[0]];
+  const glm::dvec2& middle = v[order[1]];
+  const glm::dvec2& top = v[order[2]];
+
+  const detail::ScanEdge longEdge(bottom, top, rowBegin, rowEnd);
+  const detail::ScanEdge lowerEdge(bottom, middle, rowBegin, rowEnd);
+  const detail::ScanEdge upperEdge(middle, top, rowBegin, rowEnd);
+  // The middle vertex lies left of the long edge when (top - bottom) x (middle - bottom) > 0;
+  // then the two short edges bound the spans on the left.
+  const double side =
+    (top.x - bottom.x) * (middle.y - bottom.y) - (top.y - bottom.y) * (middle.x - bottom.x);
+  const bool shortEdgesOnLeft = side > 0.0;
+
+  auto walk = [&](const detail::ScanEdge& shortEdge)
+  {
+    for (int row = shortEdge.RowBegin; row < shortEdge.RowEnd; ++row)
+    {
+      const double y = row + 0.5;
+      const double xShort = shortEdge.XAt(y);
+      const double xLong = longEdge.XAt(y);
+      const double xLeft = shortEdgesOnLeft ? xShort : xLong;
+      const double xRight = shortEdgesOnLeft ? xLong : xShort;
+      const int columnBegin = FirstCentreAtOrAfter(xLeft, 0, width);
+      const int columnEnd = FirstCentreAtOrAfter(xRight, 0, width);
+      if (columnBegin < columnEnd)
+      {
+        span(row, columnBegin, columnEnd);
+      }
+    }
+  };
+  walk(lowerEdge);
+  walk(upperEdge);
+}
+
+} // namespace scanshade

@@ -1,0 +1,135 @@
+// The core renderer: one mesh, one camera, any number of lights, flat / Gouraud / Phong, into a
+// FrameBuffer. The only render path: the VTK mapper, the image filter, the ParaView
+// representation and the command line all call Renderer::Render.
+//
+// Stages, each timed:
+//  1. setup     per vertex: clip coordinates (double), window coordinates, eye-relative position,
+//               depth; world normals (Gouraud, Phong) and the lit intensity (Gouraud: each shared
+//               vertex is lit once).
+//  2. binning   triangles sorted into horizontal bands of rows by their y-range, in input order.
+//  3. raster    per band: each triangle's edges walked scanline by scanline; along each span the
+//               depth and the two barycentric weights are interpolated (span start + k * step)
+//               and the z-test keeps the nearer (ties keep the first cell drawn).
+//  4. shading   per band: each covered pixel is shaded once, from the triangle that won it and
+//               its interpolated weights.
+// Bands are independent and each pixel's arithmetic depends only on its triangle and position,
+// never on how bands are shared among threads: images are bit-identical for any thread count.
+#pragma once
+
+#include "Camera.h"
+#include "FrameBuffer.h"
+#include "Illumination.h"
+#include "Mesh.h"
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec4.hpp>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace scanshade
+{
+
+enum class ShadingMode
+{
+  Flat,
+  Gouraud,
+  Phong
+};
+
+enum class Interpolation
+{
+  PerspectiveCorrect, // attributes interpolated linearly on the 3D triangle
+  ScreenSpace         // the lecture's 2D shortcut: linear in the projected triangle
+};
+
+const char* ToString(ShadingMode mode);
+const char* ToString(Interpolation interpolation);
+
+struct RenderSettings
+{
+  int Width = 512;
+  int Height = 512;
+  ShadingMode Mode = ShadingMode::Phong;
+  Interpolation Interpolate = Interpolation::PerspectiveCorrect;
+  bool ClampIntensity = true;
+  float Background = 0.0f;
+  bool TwoSidedLighting = true; // VTK's default: back-facing triangles are lit from behind
+  bool BackfaceCulling = false;
+};
+
+struct Scene
+{
+  const TriangleMesh* Mesh = nullptr;
+  glm::dmat4 ModelMatrix{ 1.0 };
+  Camera View;
+  std::vector<Light> Lights;
+  Material Surface;
+};
+
+struct RenderStats
+{
+  std::size_t Triangles = 0;
+  std::size_t TrianglesClipped = 0;
+  std::size_t PixelsShaded = 0;
+  int Threads = 1;
+  double SetupMs = 0.0;
+  double BinningMs = 0.0;
+  double RasterMs = 0.0;
+  double ShadingMs = 0.0;
+  double TotalMs = 0.0;
+  std::vector<std::string> Terms;
+  std::string Kernel;
+};
+
+/// Runs body(begin, end) over sub-ranges covering [0, count); the sub-ranges may run
+/// concurrently. The VTK layer passes vtkSMPTools::For; the default is sequential.
+using ParallelFor =
+  std::function<void(std::size_t count, const std::function<void(std::size_t, std::size_t)>& body)>;
+
+class Renderer
+{
+public:
+  Renderer();
+  void SetParallelFor(ParallelFor parallelFor, int threads);
+
+  /// Renders the scene; returns false (frame buffer untouched) on an invalid image size.
+  bool Render(const Scene& scene, const RenderSettings& settings, FrameBuffer& frame,
+    RenderStats* stats = nullptr);
+
+  /// Rows per band: the unit of work handed to a thread.
+  static constexpr int kBandHeight = 16;
+  static constexpr std::uint32_t kNoTriangle = 0xffffffffu;
+
+private:
+  struct Frame;
+  void SetUpVertices(const Frame& f);
+  void BinTriangles(const Frame& f, RenderStats& stats);
+  void RasterizeBand(const Frame& f, int band);
+  std::size_t ShadeBand(const Frame& f, int band);
+
+  ParallelFor For;
+  int Threads = 1;
+
+  // Per vertex, rebuilt each frame in buffers that keep their capacity.
+  std::vector<glm::dvec4> VertexClip;
+  std::vector<glm::dvec2> VertexWindow;
+  std::vector<float> VertexDepth;
+  std::vector<unsigned char> VertexOutcode;
+  std::vector<glm::vec3> VertexEyePosition; // eye-relative world coordinates
+  std::vector<glm::vec3> VertexNormal;      // world, unit
+  std::vector<float> VertexIntensity;       // Gouraud
+  std::vector<glm::vec3> FallbackNormals;   // when the mesh has none
+
+  // Visibility buffer: the triangle that won each pixel and its interpolation weights.
+  std::vector<std::uint32_t> PixelTriangle;
+  std::vector<glm::vec2> PixelWeights;
+
+  // Bins[chunk][band]: triangle ids of a chunk of the input touching a band, in input order.
+  std::vector<std::vector<std::vector<std::uint32_t>>> Bins;
+  std::vector<std::size_t> ChunkClipped;
+};
+
+} // namespace scanshade

@@ -1,0 +1,209 @@
+#include "vtkScanlinePolyDataMapper.h"
+
+#include "vtkScanlineDepthCompositor.h"
+#include "vtkScanlineRenderBridge.h"
+
+#include <vtkActor.h>
+#include <vtkAlgorithm.h>
+#include <vtkBoundingBox.h>
+#include <vtkCamera.h>
+#include <vtkCommand.h>
+#include <vtkCompositeDataIterator.h>
+#include <vtkCompositeDataSet.h>
+#include <vtkImageData.h>
+#include <vtkInformation.h>
+#include <vtkMath.h>
+#include <vtkMatrix4x4.h>
+#include <vtkObjectFactory.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkPolyData.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
+
+vtkStandardNewMacro(vtkScanlinePolyDataMapper);
+
+vtkScanlinePolyDataMapper::vtkScanlinePolyDataMapper()
+  : Bridge(new scanshade::RenderBridge)
+  , Image(vtkImageData::New())
+  , Compositor(vtkSmartPointer<vtkScanlineDepthCompositor>::New())
+{
+}
+
+vtkScanlinePolyDataMapper::~vtkScanlinePolyDataMapper()
+{
+  this->Image->Delete();
+}
+
+int vtkScanlinePolyDataMapper::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkCompositeDataSet");
+  return 1;
+}
+
+void vtkScanlinePolyDataMapper::ComputeBounds()
+{
+  // vtkPolyDataMapper only knows vtkPolyData; composite input is bounded leaf by leaf.
+  vtkMath::UninitializeBounds(this->Bounds);
+  vtkDataObject* input = this->GetInputDataObject(0, 0);
+  if (auto* polyData = vtkPolyData::SafeDownCast(input))
+  {
+    if (polyData->GetNumberOfPoints() > 0)
+    {
+      polyData->GetCellsBounds(this->Bounds);
+    }
+    return;
+  }
+  auto* composite = vtkCompositeDataSet::SafeDownCast(input);
+  if (!composite)
+  {
+    return;
+  }
+  vtkBoundingBox box;
+  auto it = vtkSmartPointer<vtkCompositeDataIterator>::Take(composite->NewIterator());
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+  {
+    auto* leaf = vtkPolyData::SafeDownCast(it->GetCurrentDataObject());
+    if (leaf && leaf->GetNumberOfPoints() > 0)
+    {
+      double bounds[6];
+      leaf->GetCellsBounds(bounds);
+      box.AddBounds(bounds);
+    }
+  }
+  if (box.IsValid())
+  {
+    box.GetBounds(this->Bounds);
+  }
+}
+
+vtkImageData* vtkScanlinePolyDataMapper::RenderImage(vtkRenderer* renderer, vtkActor* actor)
+{
+  if (!this->Static && this->GetInputAlgorithm())
+  {
+    this->GetInputAlgorithm()->Update();
+  }
+  // In a window the image has the renderer's tiled size: the pixels the viewport covers.
+  int size[2] = { this->ImageSize[0], this->ImageSize[1] };
+  if (renderer->GetRenderWindow())
+  {
+    int width, height, x, y;
+    renderer->GetTiledSizeAndOrigin(&width, &height, &x, &y);
+    if (width > 0 && height > 0)
+    {
+      size[0] = width;
+      size[1] = height;
+    }
+  }
+  if (!this->Render(renderer, actor, size))
+  {
+    this->Image->Initialize();
+  }
+  return this->Image;
+}
+
+bool vtkScanlinePolyDataMapper::Render(vtkRenderer* renderer, vtkActor* actor, const int size[2])
+{
+  std::string error;
+  vtkProperty* property = actor->GetProperty();
+  const int interpolation = property->GetInterpolation();
+  scanshade::MeshRequest request;
+  request.Normals = static_cast<scanshade::NormalsSource>(this->NormalsSource);
+  request.NeedsNormals = interpolation != VTK_FLAT;
+  if (!this->Bridge->UpdateMesh(this->GetInputDataObject(0, 0), request, error))
+  {
+    vtkErrorMacro(<< error);
+    return false;
+  }
+
+  const double aspect = size[1] > 0 ? double(size[0]) / size[1] : 1.0;
+  vtkCamera* camera = renderer->GetActiveCamera();
+  scanshade::Scene scene;
+  scene.View = scanshade::ConvertCamera(camera, aspect);
+  if (!scanshade::ConvertLights(renderer->GetLights(), camera,
+        scanshade::MakeAttenuationOverride(
+          static_cast<scanshade::AttenuationLaw>(this->AttenuationMode), this->AttenuationK),
+        scene.Lights, error))
+  {
+    vtkErrorMacro(<< error);
+    return false;
+  }
+  scene.Surface = scanshade::ConvertProperty(property, renderer->GetAmbient());
+  vtkMatrix4x4* matrix = actor->GetMatrix();
+  for (int row = 0; row < 4; ++row)
+  {
+    for (int column = 0; column < 4; ++column)
+    {
+      scene.ModelMatrix[column][row] = matrix->GetElement(row, column);
+    }
+  }
+
+  scanshade::RenderSettings settings;
+  settings.Width = size[0];
+  settings.Height = size[1];
+  settings.Mode = interpolation == VTK_FLAT ? scanshade::ShadingMode::Flat
+    : interpolation == VTK_GOURAUD          ? scanshade::ShadingMode::Gouraud
+                                            : scanshade::ShadingMode::Phong;
+  settings.Interpolate = this->PerspectiveCorrect ? scanshade::Interpolation::PerspectiveCorrect
+                                                  : scanshade::Interpolation::ScreenSpace;
+  settings.ClampIntensity = this->ClampIntensity;
+  settings.Background = static_cast<float>(scanshade::Luminance(renderer->GetBackground()));
+  settings.TwoSidedLighting = renderer->GetTwoSidedLighting() != 0;
+  settings.BackfaceCulling = property->GetBackfaceCulling() != 0;
+  if (!this->Bridge->Render(scene, settings, this->NumberOfThreads, error))
+  {
+    vtkErrorMacro(<< error);
+    return false;
+  }
+  this->Bridge->CopyFrameTo(this->Image);
+  return true;
+}
+
+void vtkScanlinePolyDataMapper::RenderPiece(vtkRenderer* renderer, vtkActor* actor)
+{
+  if (!this->GetInputDataObject(0, 0))
+  {
+    vtkErrorMacro(<< "No input!");
+    return;
+  }
+  this->InvokeEvent(vtkCommand::StartEvent, nullptr);
+  vtkImageData* image = this->RenderImage(renderer, actor);
+  this->InvokeEvent(vtkCommand::EndEvent, nullptr);
+  // Hardware selection draws ids, not colours: the grey image would overwrite them.
+  const bool live = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow()) != nullptr;
+  if (this->DrawInWindow && live && !renderer->GetSelector() && image->GetNumberOfPoints() > 0)
+  {
+    int* dimensions = image->GetDimensions();
+    vtkMatrix4x4* projection = renderer->GetActiveCamera()->GetProjectionTransformMatrix(
+      double(dimensions[0]) / dimensions[1], -1.0, 1.0);
+    double coefficients[4] = { projection->GetElement(2, 2), projection->GetElement(2, 3),
+      projection->GetElement(3, 2), projection->GetElement(3, 3) };
+    this->Compositor->Draw(renderer, image, coefficients);
+  }
+}
+
+double vtkScanlinePolyDataMapper::GetLastRenderMilliseconds() const
+{
+  return this->Bridge->GetStats().TotalMs;
+}
+
+void vtkScanlinePolyDataMapper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  this->Compositor->ReleaseGraphicsResources(window);
+  this->Superclass::ReleaseGraphicsResources(window);
+}
+
+void vtkScanlinePolyDataMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "ImageSize: " << this->ImageSize[0] << " x " << this->ImageSize[1] << "\n";
+  os << indent << "PerspectiveCorrect: " << this->PerspectiveCorrect << "\n";
+  os << indent << "AttenuationMode: " << this->AttenuationMode << "\n";
+  os << indent << "AttenuationK: " << this->AttenuationK << "\n";
+  os << indent << "NormalsSource: " << this->NormalsSource << "\n";
+  os << indent << "ClampIntensity: " << this->ClampIntensity << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "DrawInWindow: " << this->DrawInWindow << "\n";
+}

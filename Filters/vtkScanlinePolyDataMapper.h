@@ -1,0 +1,119 @@
+/**
+ * @class   vtkScanlinePolyDataMapper
+ * @brief   A vtkPolyDataMapper that shades on the CPU with the lecture's scanline algorithms.
+ *
+ * Use it as any mapper: give it to a vtkActor in a vtkRenderer. At render time it takes the
+ * renderer's active camera and lights (a headlight when there are none), the actor's matrix and
+ * vtkProperty -- Interpolation (VTK_FLAT, VTK_GOURAUD, VTK_PHONG; PBR is shaded as Phong),
+ * Ambient, Diffuse, Specular, SpecularPower, their colours reduced to Rec. 709 luminance,
+ * BackfaceCulling -- and the renderer's ambient colour and two-sided lighting, and renders a
+ * monochrome image on the CPU with the same render path as vtkScanlineShade.
+ *
+ * RenderImage() does that without any OpenGL context and returns the vtkImageData (point
+ * arrays Intensity, Depth, Mask; see vtkScanlineShade). Inside a live vtkRenderWindow,
+ * RenderPiece() renders the image and draws it into the window, depth-composited with the
+ * other actors (vtkScanlineDepthCompositor).
+ *
+ * The input may be a vtkPolyData or a composite dataset of them (ParaView hands mappers a
+ * vtkMultiBlockDataSet). Scalars are not coloured: the image is monochrome.
+ */
+#ifndef vtkScanlinePolyDataMapper_h
+#define vtkScanlinePolyDataMapper_h
+
+#include "ScanShadeFiltersModule.h" // For export macro
+#include "vtkPolyDataMapper.h"
+#include "vtkSmartPointer.h" // For vtkSmartPointer
+
+#include <memory> // For std::unique_ptr
+
+class vtkImageData;
+class vtkScanlineDepthCompositor;
+namespace scanshade
+{
+class RenderBridge;
+}
+
+class SCANSHADEFILTERS_EXPORT vtkScanlinePolyDataMapper : public vtkPolyDataMapper
+{
+public:
+  static vtkScanlinePolyDataMapper* New();
+  vtkTypeMacro(vtkScanlinePolyDataMapper, vtkPolyDataMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Renders the CPU image and, in a live OpenGL window, draws it depth-composited.
+  void RenderPiece(vtkRenderer* renderer, vtkActor* actor) override;
+
+  /// Renders the CPU image for this renderer and actor and returns it; no OpenGL context is
+  /// needed. The image has the renderer's size when it sits in a render window, else ImageSize.
+  vtkImageData* RenderImage(vtkRenderer* renderer, vtkActor* actor);
+
+  /// The image of the last render (empty before the first, or after bad input).
+  vtkImageData* GetOutputImage() { return this->Image; }
+
+  ///@{
+  /// Image size used when the renderer has no render window (default 512 x 512).
+  vtkSetVector2Macro(ImageSize, int);
+  vtkGetVector2Macro(ImageSize, int);
+  ///@}
+
+  ///@{
+  /// As in vtkScanlineShade: perspective-correct interpolation (default on), an override of the
+  /// lights' attenuation (default vtkScanlineShade::ATTENUATION_FROM_LIGHTS) and its K, where
+  /// vertex normals come from (default vtkScanlineShade::NORMALS_INPUT), clamping to [0,1]
+  /// (default on), threads (0: vtkSMPTools' default).
+  vtkSetMacro(PerspectiveCorrect, bool);
+  vtkGetMacro(PerspectiveCorrect, bool);
+  vtkBooleanMacro(PerspectiveCorrect, bool);
+  vtkSetClampMacro(AttenuationMode, int, 0, 3);
+  vtkGetMacro(AttenuationMode, int);
+  vtkSetClampMacro(AttenuationK, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(AttenuationK, double);
+  vtkSetClampMacro(NormalsSource, int, 0, 2);
+  vtkGetMacro(NormalsSource, int);
+  vtkSetMacro(ClampIntensity, bool);
+  vtkGetMacro(ClampIntensity, bool);
+  vtkBooleanMacro(ClampIntensity, bool);
+  vtkSetClampMacro(NumberOfThreads, int, 0, VTK_INT_MAX);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+  ///@{
+  /// Draw the image into a live window in RenderPiece (default on). Off: RenderPiece only
+  /// renders the image, which GetOutputImage() returns.
+  vtkSetMacro(DrawInWindow, bool);
+  vtkGetMacro(DrawInWindow, bool);
+  vtkBooleanMacro(DrawInWindow, bool);
+  ///@}
+
+  /// Milliseconds of the last CPU render.
+  double GetLastRenderMilliseconds() const;
+
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+  void ComputeBounds() override;
+
+protected:
+  vtkScanlinePolyDataMapper();
+  ~vtkScanlinePolyDataMapper() override;
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+
+  int ImageSize[2] = { 512, 512 };
+  bool PerspectiveCorrect = true;
+  int AttenuationMode = 0;
+  double AttenuationK = 1.0;
+  int NormalsSource = 0;
+  bool ClampIntensity = true;
+  int NumberOfThreads = 0;
+  bool DrawInWindow = true;
+
+private:
+  vtkScanlinePolyDataMapper(const vtkScanlinePolyDataMapper&) = delete;
+  void operator=(const vtkScanlinePolyDataMapper&) = delete;
+
+  bool Render(vtkRenderer* renderer, vtkActor* actor, const int size[2]);
+
+  std::unique_ptr<scanshade::RenderBridge> Bridge;
+  vtkImageData* Image;
+  vtkSmartPointer<vtkScanlineDepthCompositor> Compositor;
+};
+
+#endif

@@ -1,0 +1,541 @@
+#include "vtkScanlineRenderBridge.h"
+
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkCellArrayIterator.h>
+#include <vtkCompositeDataIterator.h>
+#include <vtkCompositeDataSet.h>
+#include <vtkDataArray.h>
+#include <vtkFloatArray.h>
+#include <vtkIdList.h>
+#include <vtkImageData.h>
+#include <vtkLight.h>
+#include <vtkLightCollection.h>
+#include <vtkMatrix4x4.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolygon.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkSMPTools.h>
+#include <vtkSmartPointer.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <glm/geometric.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <sstream>
+
+namespace scanshade
+{
+
+double Luminance(const double rgb[3])
+{
+  return 0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2];
+}
+
+Camera ConvertCamera(vtkCamera* camera, double aspect)
+{
+  Camera converted;
+  vtkMatrix4x4* m = camera->GetCompositeProjectionTransformMatrix(aspect, -1.0, 1.0);
+  for (int row = 0; row < 4; ++row)
+  {
+    for (int column = 0; column < 4; ++column)
+    {
+      converted.WorldToClip[column][row] = m->GetElement(row, column); // glm is column-major
+    }
+  }
+  const double* position = camera->GetPosition();
+  const double* direction = camera->GetDirectionOfProjection();
+  converted.Position = glm::dvec3(position[0], position[1], position[2]);
+  converted.ViewDirection = glm::dvec3(direction[0], direction[1], direction[2]);
+  converted.Parallel = camera->GetParallelProjection() != 0;
+  return converted;
+}
+
+namespace
+{
+
+bool IsFinite(const double v[3])
+{
+  return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
+}
+
+void TransformPoint(vtkMatrix4x4* m, const double in[3], double out[3])
+{
+  const double homogeneous[4] = { in[0], in[1], in[2], 1.0 };
+  double result[4];
+  m->MultiplyPoint(homogeneous, result);
+  for (int k = 0; k < 3; ++k)
+  {
+    out[k] = result[k] / result[3];
+  }
+}
+
+} // namespace
+
+bool ConvertLights(vtkLightCollection* lights, vtkCamera* camera,
+  const AttenuationOverride& attenuation, std::vector<Light>& converted, std::string& error)
+{
+  converted.clear();
+  const bool anyLight = lights && lights->GetNumberOfItems() > 0;
+  vtkCollectionSimpleIterator it;
+  if (anyLight)
+  {
+    lights->InitTraversal(it);
+  }
+  while (vtkLight* light = anyLight ? lights->GetNextLight(it) : nullptr)
+  {
+    if (!light->GetSwitch())
+    {
+      continue;
+    }
+    const double intensity = light->GetIntensity() * Luminance(light->GetDiffuseColor());
+    if (!(intensity >= 0.0) || !std::isfinite(intensity))
+    {
+      error = "a light's intensity must be finite and not negative";
+      return false;
+    }
+    double position[3], focalPoint[3];
+    if (light->LightTypeIsHeadlight())
+    {
+      camera->GetPosition(position);
+      camera->GetFocalPoint(focalPoint);
+    }
+    else if (light->LightTypeIsCameraLight())
+    {
+      TransformPoint(camera->GetCameraLightTransformMatrix(), light->GetPosition(), position);
+      TransformPoint(camera->GetCameraLightTransformMatrix(), light->GetFocalPoint(), focalPoint);
+    }
+    else
+    {
+      light->GetTransformedPosition(position);
+      light->GetTransformedFocalPoint(focalPoint);
+    }
+    const double* values = light->GetAttenuationValues();
+    Light l;
+    l.positional = light->GetPositional() != 0;
+    l.position = glm::dvec3(position[0], position[1], position[2]);
+    l.direction = glm::dvec3(focalPoint[0], focalPoint[1], focalPoint[2]) - l.position;
+    l.intensity = intensity;
+    l.attenuation =
+      attenuation.Enabled ? attenuation.Values : Attenuation{ values[0], values[1], values[2] };
+    l.coneAngleDegrees = light->GetConeAngle();
+    l.spotExponent = light->GetExponent();
+    const double a[3] = { l.attenuation.constant, l.attenuation.linear, l.attenuation.quadratic };
+    if (!IsFinite(position) || !IsFinite(focalPoint) || !IsFinite(a))
+    {
+      error = "a light has a non-finite position, focal point or attenuation";
+      return false;
+    }
+    if (a[0] < 0.0 || a[1] < 0.0 || a[2] < 0.0)
+    {
+      error = "attenuation coefficients must not be negative";
+      return false;
+    }
+    if (!l.positional && !(glm::length(l.direction) > 0.0))
+    {
+      error = "a directional light needs a focal point different from its position";
+      return false;
+    }
+    converted.push_back(l);
+  }
+  if (!anyLight)
+  {
+    // VTK's automatic light: a white headlight of intensity 1.
+    Light headlight;
+    const double* position = camera->GetPosition();
+    const double* focalPoint = camera->GetFocalPoint();
+    headlight.position = glm::dvec3(position[0], position[1], position[2]);
+    headlight.direction =
+      glm::dvec3(focalPoint[0], focalPoint[1], focalPoint[2]) - headlight.position;
+    converted.push_back(headlight);
+  }
+  return true;
+}
+
+AttenuationOverride MakeAttenuationOverride(AttenuationLaw law, double k)
+{
+  AttenuationOverride result;
+  result.Enabled = law != AttenuationLaw::FromLights;
+  switch (law)
+  {
+    case AttenuationLaw::Lecture:
+      result.Values = Attenuation::Lecture(k);
+      break;
+    case AttenuationLaw::InverseSquare:
+      result.Values = Attenuation::InverseSquare();
+      break;
+    default:
+      result.Values = Attenuation::None();
+  }
+  return result;
+}
+
+void ResetCamera(vtkCamera* camera, const double bounds[6], double aspect)
+{
+  // vtkRenderer holds the logic (radius, view angle against aspect, clipping range); without a
+  // render window its aspect is whatever is set here, and no OpenGL context is created.
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetAspect(aspect, 1.0);
+  renderer->SetActiveCamera(camera);
+  renderer->ResetCamera(bounds);
+}
+
+Material ConvertProperty(vtkProperty* property, const double rendererAmbient[3])
+{
+  Material material;
+  material.ambient =
+    property->GetAmbient() * Luminance(property->GetAmbientColor()) * Luminance(rendererAmbient);
+  material.diffuse = property->GetDiffuse() * Luminance(property->GetDiffuseColor());
+  material.specular = property->GetSpecular() * Luminance(property->GetSpecularColor());
+  material.shininess = property->GetSpecularPower();
+  return material;
+}
+
+namespace
+{
+
+// One vtkPolyData's triangles and points appended to mesh; false with a reason on bad input.
+class PolyDataExtractor
+{
+public:
+  PolyDataExtractor(const MeshRequest& request, TriangleMesh& mesh, std::string& error)
+    : Request(request)
+    , Mesh(mesh)
+    , Error(error)
+  {
+  }
+
+  bool Append(vtkPolyData* input)
+  {
+    TriangleMesh leaf;
+    if (!this->ExtractPoints(input, leaf) || !this->ExtractTriangles(input, leaf))
+    {
+      return false;
+    }
+    if (this->Request.NeedsNormals && !this->ExtractNormals(input, leaf))
+    {
+      return false;
+    }
+    const std::size_t offset = this->Mesh.Points.size();
+    if (offset + leaf.Points.size() >= std::numeric_limits<std::uint32_t>::max())
+    {
+      this->Error = "too many points (the limit is 2^32 - 1)";
+      return false;
+    }
+    this->Mesh.Points.insert(this->Mesh.Points.end(), leaf.Points.begin(), leaf.Points.end());
+    this->Mesh.Normals.insert(this->Mesh.Normals.end(), leaf.Normals.begin(), leaf.Normals.end());
+    const glm::u32vec3 shift(static_cast<std::uint32_t>(offset));
+    for (const glm::u32vec3& t : leaf.Triangles)
+    {
+      this->Mesh.Triangles.push_back(t + shift);
+    }
+    return true;
+  }
+
+private:
+  bool ExtractPoints(vtkPolyData* input, TriangleMesh& leaf)
+  {
+    const vtkIdType count = input->GetNumberOfPoints();
+    leaf.Points.resize(count);
+    for (vtkIdType i = 0; i < count; ++i)
+    {
+      double p[3];
+      input->GetPoint(i, p);
+      if (!IsFinite(p))
+      {
+        std::ostringstream message;
+        message << "point " << i << " has a non-finite coordinate";
+        this->Error = message.str();
+        return false;
+      }
+      leaf.Points[i] = glm::dvec3(p[0], p[1], p[2]);
+    }
+    return true;
+  }
+
+  bool ExtractTriangles(vtkPolyData* input, TriangleMesh& leaf)
+  {
+    const vtkIdType pointCount = input->GetNumberOfPoints();
+    auto checkIds = [&](vtkIdType size, const vtkIdType* ids)
+    {
+      for (vtkIdType k = 0; k < size; ++k)
+      {
+        if (ids[k] < 0 || ids[k] >= pointCount)
+        {
+          std::ostringstream message;
+          message << "a cell references point " << ids[k] << " but there are only " << pointCount
+                  << " points";
+          this->Error = message.str();
+          return false;
+        }
+      }
+      return true;
+    };
+    auto add = [&](vtkIdType a, vtkIdType b, vtkIdType c)
+    {
+      leaf.Triangles.emplace_back(static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b),
+        static_cast<std::uint32_t>(c));
+    };
+    // Cell order is input order (polygons, then strips): z-buffer ties keep the first drawn.
+    auto polys = vtkSmartPointer<vtkCellArrayIterator>::Take(input->GetPolys()->NewIterator());
+    for (polys->GoToFirstCell(); !polys->IsDoneWithTraversal(); polys->GoToNextCell())
+    {
+      vtkIdType size;
+      const vtkIdType* ids;
+      polys->GetCurrentCell(size, ids);
+      if (!checkIds(size, ids))
+      {
+        return false;
+      }
+      if (size == 3)
+      {
+        add(ids[0], ids[1], ids[2]);
+      }
+      else if (size > 3)
+      {
+        this->Triangulate(input, size, ids, add);
+      }
+    }
+    auto strips = vtkSmartPointer<vtkCellArrayIterator>::Take(input->GetStrips()->NewIterator());
+    for (strips->GoToFirstCell(); !strips->IsDoneWithTraversal(); strips->GoToNextCell())
+    {
+      vtkIdType size;
+      const vtkIdType* ids;
+      strips->GetCurrentCell(size, ids);
+      if (!checkIds(size, ids))
+      {
+        return false;
+      }
+      for (vtkIdType k = 0; k + 2 < size; ++k)
+      {
+        // Every other triangle of a strip is wound the other way round.
+        if (k % 2 == 0)
+        {
+          add(ids[k], ids[k + 1], ids[k + 2]);
+        }
+        else
+        {
+          add(ids[k + 1], ids[k], ids[k + 2]);
+        }
+      }
+    }
+    return true;
+  }
+
+  template <class Add>
+  void Triangulate(vtkPolyData* input, vtkIdType size, const vtkIdType* ids, Add&& add)
+  {
+    this->Polygon->Initialize(static_cast<int>(size), ids, input->GetPoints());
+    this->Polygon->GetPointIds()->SetNumberOfIds(size);
+    for (vtkIdType k = 0; k < size; ++k)
+    {
+      this->Polygon->GetPointIds()->SetId(k, k); // local ids: map back through ids[]
+    }
+    if (this->Polygon->Triangulate(this->Triangles) && this->Triangles->GetNumberOfIds() > 0)
+    {
+      for (vtkIdType k = 0; k + 2 < this->Triangles->GetNumberOfIds(); k += 3)
+      {
+        add(ids[this->Triangles->GetId(k)], ids[this->Triangles->GetId(k + 1)],
+          ids[this->Triangles->GetId(k + 2)]);
+      }
+      return;
+    }
+    for (vtkIdType k = 1; k + 1 < size; ++k) // degenerate polygon: a fan covers what there is
+    {
+      add(ids[0], ids[k], ids[k + 1]);
+    }
+  }
+
+  bool ExtractNormals(vtkPolyData* input, TriangleMesh& leaf)
+  {
+    vtkDataArray* normals = input->GetPointData()->GetNormals();
+    if (this->Request.Normals == NormalsSource::Input && normals)
+    {
+      if (normals->GetNumberOfComponents() != 3 ||
+        normals->GetNumberOfTuples() != input->GetNumberOfPoints())
+      {
+        std::ostringstream message;
+        message << "the point normals array has " << normals->GetNumberOfTuples() << " tuples of "
+                << normals->GetNumberOfComponents() << " components; expected "
+                << input->GetNumberOfPoints() << " of 3";
+        this->Error = message.str();
+        return false;
+      }
+      leaf.Normals.resize(leaf.Points.size());
+      for (vtkIdType i = 0; i < normals->GetNumberOfTuples(); ++i)
+      {
+        double n[3];
+        normals->GetTuple(i, n);
+        leaf.Normals[i] = glm::vec3(n[0], n[1], n[2]);
+      }
+      return true;
+    }
+    if (this->Request.Normals == NormalsSource::Face)
+    {
+      // One point per triangle corner, each carrying its triangle's normal.
+      TriangleMesh faceted;
+      faceted.Points.reserve(3 * leaf.Triangles.size());
+      faceted.Normals.reserve(3 * leaf.Triangles.size());
+      for (const glm::u32vec3& t : leaf.Triangles)
+      {
+        const glm::vec3 n(FacetNormal(leaf.Points[t[0]], leaf.Points[t[1]], leaf.Points[t[2]]));
+        const auto first = static_cast<std::uint32_t>(faceted.Points.size());
+        for (int k = 0; k < 3; ++k)
+        {
+          faceted.Points.push_back(leaf.Points[t[k]]);
+          faceted.Normals.push_back(n);
+        }
+        faceted.Triangles.emplace_back(first, first + 1, first + 2);
+      }
+      leaf = std::move(faceted);
+      return true;
+    }
+    leaf.Normals = AveragedVertexNormals(leaf);
+    return true;
+  }
+
+  const MeshRequest& Request;
+  TriangleMesh& Mesh;
+  std::string& Error;
+  vtkNew<vtkPolygon> Polygon;
+  vtkNew<vtkIdList> Triangles;
+};
+
+} // namespace
+
+bool RenderBridge::UpdateMesh(vtkDataObject* input, const MeshRequest& request, std::string& error)
+{
+  if (this->MeshValid && input == this->MeshInput && input &&
+    input->GetMTime() == this->MeshInputTime && request == this->MeshRequested)
+  {
+    return true;
+  }
+  this->Mesh.Clear();
+  this->MeshValid = false;
+  this->MeshInput = input;
+  this->MeshInputTime = input ? input->GetMTime() : 0;
+  this->MeshRequested = request;
+  PolyDataExtractor extractor(request, this->Mesh, error);
+  bool ok = true;
+  if (auto* polyData = vtkPolyData::SafeDownCast(input))
+  {
+    ok = extractor.Append(polyData);
+  }
+  else if (auto* composite = vtkCompositeDataSet::SafeDownCast(input))
+  {
+    auto it = vtkSmartPointer<vtkCompositeDataIterator>::Take(composite->NewIterator());
+    for (it->InitTraversal(); ok && !it->IsDoneWithTraversal(); it->GoToNextItem())
+    {
+      if (auto* leaf = vtkPolyData::SafeDownCast(it->GetCurrentDataObject()))
+      {
+        ok = extractor.Append(leaf);
+      }
+    }
+  }
+  else if (input)
+  {
+    error = std::string("the input is a ") + input->GetClassName() +
+      ", not a vtkPolyData or a composite dataset of them";
+    ok = false;
+  }
+  if (!ok)
+  {
+    this->Mesh.Clear();
+    return false;
+  }
+  this->MeshValid = true;
+  return true;
+}
+
+bool RenderBridge::GetBounds(double bounds[6]) const
+{
+  if (this->Mesh.Points.empty())
+  {
+    return false;
+  }
+  glm::dvec3 low = this->Mesh.Points.front();
+  glm::dvec3 high = low;
+  for (const glm::dvec3& p : this->Mesh.Points)
+  {
+    low = glm::min(low, p);
+    high = glm::max(high, p);
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    bounds[2 * k] = low[k];
+    bounds[2 * k + 1] = high[k];
+  }
+  return true;
+}
+
+bool RenderBridge::Render(
+  Scene scene, const RenderSettings& settings, int threads, std::string& error)
+{
+  if (settings.Width <= 0 || settings.Height <= 0 ||
+    std::size_t(settings.Width) * std::size_t(settings.Height) > kMaxPixels)
+  {
+    std::ostringstream message;
+    message << "image size " << settings.Width << "x" << settings.Height
+            << " is empty or larger than the cap of " << kMaxPixels << " pixels (16384x16384)";
+    error = message.str();
+    return false;
+  }
+  scene.Mesh = &this->Mesh;
+  // ParaView's VTK defaults to the Sequential backend although STDThread is compiled in.
+  const char* backend = vtkSMPTools::GetBackend();
+  const std::string useBackend =
+    backend && std::strcmp(backend, "Sequential") == 0 ? "STDThread" : (backend ? backend : "");
+  bool rendered = false;
+  vtkSMPTools::LocalScope(vtkSMPTools::Config{ threads, useBackend, false },
+    [&]()
+    {
+      this->Core.SetParallelFor(
+        [](std::size_t count, const std::function<void(std::size_t, std::size_t)>& body)
+        {
+          vtkSMPTools::For(0, static_cast<vtkIdType>(count),
+            [&body](vtkIdType begin, vtkIdType end)
+            { body(std::size_t(begin), std::size_t(end)); });
+        },
+        vtkSMPTools::GetEstimatedNumberOfThreads());
+      rendered = this->Core.Render(scene, settings, this->Frame, &this->Stats);
+    });
+  if (!rendered)
+  {
+    error = "rendering failed";
+  }
+  return rendered;
+}
+
+namespace
+{
+
+template <class ArrayType, class Value>
+void CopyArray(vtkImageData* image, const char* name, const std::vector<Value>& values)
+{
+  vtkNew<ArrayType> array;
+  array->SetName(name);
+  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+  std::memcpy(array->GetPointer(0), values.data(), values.size() * sizeof(Value));
+  image->GetPointData()->AddArray(array);
+}
+
+} // namespace
+
+void RenderBridge::CopyFrameTo(vtkImageData* image) const
+{
+  image->SetExtent(0, this->Frame.Width - 1, 0, this->Frame.Height - 1, 0, 0);
+  image->SetSpacing(1.0, 1.0, 1.0);
+  image->SetOrigin(0.0, 0.0, 0.0);
+  CopyArray<vtkFloatArray>(image, "Intensity", this->Frame.Intensity);
+  CopyArray<vtkFloatArray>(image, "Depth", this->Frame.Depth);
+  CopyArray<vtkUnsignedCharArray>(image, "Mask", this->Frame.Mask);
+  image->GetPointData()->SetActiveScalars("Intensity");
+}
+
+} // namespace scanshade

@@ -1,0 +1,117 @@
+// Private to the ScanShade::Filters module: translates VTK objects (data, camera, lights,
+// property, actor matrix) into the VTK-free core's structs, runs the core renderer under
+// vtkSMPTools, and turns its frame buffer into a vtkImageData. vtkScanlineShade,
+// vtkScanlinePolyDataMapper (and through them the ParaView plugin and the command line) share
+// this one render path.
+#ifndef vtkScanlineRenderBridge_h
+#define vtkScanlineRenderBridge_h
+
+#include "Core/Renderer.h"
+
+#include <vtkType.h>
+
+#include <string>
+#include <vector>
+
+class vtkCamera;
+class vtkDataObject;
+class vtkImageData;
+class vtkLightCollection;
+class vtkPolyData;
+class vtkProperty;
+
+namespace scanshade
+{
+
+/// Where the vertex normals used by Gouraud and Phong shading come from.
+enum class NormalsSource
+{
+  Input,    // the input's point normals; averaged ones where it has none
+  Averaged, // always averaged over each surface (the lecture's vertex normal)
+  Face      // each triangle's own normal: Gouraud and Phong then look faceted
+};
+
+/// An override of every positional light's AttenuationValues, or none.
+struct AttenuationOverride
+{
+  bool Enabled = false;
+  Attenuation Values;
+};
+
+/// The attenuation laws offered on top of the lights' own AttenuationValues; the values are
+/// those of vtkScanlineShade::AttenuationModes.
+enum class AttenuationLaw
+{
+  FromLights = 0,
+  None,
+  Lecture,
+  InverseSquare
+};
+AttenuationOverride MakeAttenuationOverride(AttenuationLaw law, double k);
+
+struct MeshRequest
+{
+  NormalsSource Normals = NormalsSource::Input;
+  bool NeedsNormals = true; // flat shading asks for none
+  bool operator==(const MeshRequest& other) const
+  {
+    return this->Normals == other.Normals && this->NeedsNormals == other.NeedsNormals;
+  }
+};
+
+/// Rec. 709 luminance of an RGB colour: how a colour reduces to the monochrome model.
+double Luminance(const double rgb[3]);
+
+/// vtkCamera's composite projection for an image of the given aspect (width / height).
+Camera ConvertCamera(vtkCamera* camera, double aspect);
+
+/// The switched-on lights of the collection, headlights and camera lights placed relative to
+/// the camera as vtkRenderer places them; with no light on, one headlight (VTK's default).
+bool ConvertLights(vtkLightCollection* lights, vtkCamera* camera,
+  const AttenuationOverride& attenuation, std::vector<Light>& converted, std::string& error);
+
+/// Resets camera on bounds exactly as vtkRenderer::ResetCamera does for a viewport of the
+/// given aspect (width / height), clipping range included.
+void ResetCamera(vtkCamera* camera, const double bounds[6], double aspect);
+
+/// ka, kd, ks and t from the property, colours reduced to luminance; ambient is the product
+/// Ia * ka with Ia the luminance of the renderer's ambient colour.
+Material ConvertProperty(vtkProperty* property, const double rendererAmbient[3]);
+
+class RenderBridge
+{
+public:
+  /// Extracts triangles (polygons triangulated, strips expanded, lines and vertices ignored)
+  /// and normals from a vtkPolyData or every vtkPolyData leaf of a composite dataset. Cached:
+  /// nothing is redone while the input and the request are unchanged. On bad input (non-finite
+  /// coordinates, cells referencing missing points, a normals array of the wrong size) returns
+  /// false with a one-line reason and leaves the mesh empty.
+  bool UpdateMesh(vtkDataObject* input, const MeshRequest& request, std::string& error);
+  const TriangleMesh& GetMesh() const { return this->Mesh; }
+  /// Bounds of the mesh's points; false when it has none.
+  bool GetBounds(double bounds[6]) const;
+
+  /// Renders the current mesh. threads = 0 uses vtkSMPTools' default (VTK_SMP_MAX_THREADS);
+  /// the STDThread backend is chosen when VTK's default is Sequential.
+  bool Render(Scene scene, const RenderSettings& settings, int threads, std::string& error);
+  const FrameBuffer& GetFrame() const { return this->Frame; }
+  const RenderStats& GetStats() const { return this->Stats; }
+
+  /// Copies the last frame into image: Intensity (active scalars), Depth and Mask point arrays.
+  void CopyFrameTo(vtkImageData* image) const;
+
+private:
+  TriangleMesh Mesh;
+  const vtkDataObject* MeshInput = nullptr;
+  vtkMTimeType MeshInputTime = 0;
+  MeshRequest MeshRequested;
+  bool MeshValid = false;
+  Renderer Core;
+  FrameBuffer Frame;
+  RenderStats Stats;
+};
+
+} // namespace scanshade
+
+#endif
+// VTK-HeaderTest-Exclude: vtkScanlineRenderBridge.h

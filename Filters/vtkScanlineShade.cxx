@@ -1,0 +1,214 @@
+#include "vtkScanlineShade.h"
+
+#include "vtkScanlineRenderBridge.h"
+
+#include <vtkCamera.h>
+#include <vtkCompositeDataSet.h>
+#include <vtkImageData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkLight.h>
+#include <vtkLightCollection.h>
+#include <vtkObjectFactory.h>
+#include <vtkSmartPointer.h>
+#include <vtkStreamingDemandDrivenPipeline.h>
+
+#include <algorithm>
+
+vtkStandardNewMacro(vtkScanlineShade);
+vtkCxxSetObjectMacro(vtkScanlineShade, Camera, vtkCamera);
+
+vtkScanlineShade::vtkScanlineShade()
+  : Lights(vtkLightCollection::New())
+  , Bridge(new scanshade::RenderBridge)
+{
+}
+
+vtkScanlineShade::~vtkScanlineShade()
+{
+  this->SetCamera(nullptr);
+  this->Lights->Delete();
+}
+
+void vtkScanlineShade::AddLight(vtkLight* light)
+{
+  this->Lights->AddItem(light);
+  this->Modified();
+}
+
+void vtkScanlineShade::RemoveAllLights()
+{
+  this->Lights->RemoveAllItems();
+  this->Modified();
+}
+
+vtkMTimeType vtkScanlineShade::GetMTime()
+{
+  vtkMTimeType time = std::max(this->Superclass::GetMTime(), this->Lights->GetMTime());
+  if (this->Camera)
+  {
+    time = std::max(time, this->Camera->GetMTime());
+  }
+  vtkCollectionSimpleIterator it;
+  this->Lights->InitTraversal(it);
+  while (vtkLight* light = this->Lights->GetNextLight(it))
+  {
+    time = std::max(time, light->GetMTime());
+  }
+  return time;
+}
+
+int vtkScanlineShade::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkCompositeDataSet");
+  return 1;
+}
+
+int vtkScanlineShade::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  const int extent[6] = { 0, this->ImageSize[0] - 1, 0, this->ImageSize[1] - 1, 0, 0 };
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  const double spacing[3] = { 1.0, 1.0, 1.0 };
+  const double origin[3] = { 0.0, 0.0, 0.0 };
+  outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
+  outInfo->Set(vtkDataObject::ORIGIN(), origin, 3);
+  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_FLOAT, 1);
+  return 1;
+}
+
+int vtkScanlineShade::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
+  vtkImageData* output = vtkImageData::GetData(outputVector, 0);
+  if (!this->Render(input, output))
+  {
+    output->Initialize(); // bad input: an empty image, never a partial one
+  }
+  return 1;
+}
+
+bool vtkScanlineShade::Render(vtkDataObject* input, vtkImageData* output)
+{
+  std::string error;
+  scanshade::MeshRequest request;
+  request.Normals = static_cast<scanshade::NormalsSource>(this->NormalsSource);
+  request.NeedsNormals = this->ShadingMode != VTK_FLAT;
+  if (!this->Bridge->UpdateMesh(input, request, error))
+  {
+    vtkErrorMacro(<< error);
+    return false;
+  }
+
+  const double aspect =
+    this->ImageSize[1] > 0 ? double(this->ImageSize[0]) / this->ImageSize[1] : 1.0;
+  vtkSmartPointer<vtkCamera> camera = this->Camera;
+  if (!camera)
+  {
+    camera = vtkSmartPointer<vtkCamera>::New();
+    double bounds[6];
+    if (this->Bridge->GetBounds(bounds))
+    {
+      scanshade::ResetCamera(camera, bounds, aspect);
+    }
+  }
+
+  scanshade::Scene scene;
+  scene.View = scanshade::ConvertCamera(camera, aspect);
+  const scanshade::AttenuationOverride attenuation = scanshade::MakeAttenuationOverride(
+    static_cast<scanshade::AttenuationLaw>(this->AttenuationMode), this->AttenuationK);
+  if (!scanshade::ConvertLights(this->Lights, camera, attenuation, scene.Lights, error))
+  {
+    vtkErrorMacro(<< error);
+    return false;
+  }
+  scene.Surface.ambient = this->Ambient;
+  scene.Surface.diffuse = this->Diffuse;
+  scene.Surface.specular = this->Specular;
+  scene.Surface.shininess = this->SpecularPower;
+
+  scanshade::RenderSettings settings;
+  settings.Width = this->ImageSize[0];
+  settings.Height = this->ImageSize[1];
+  settings.Mode = static_cast<scanshade::ShadingMode>(this->ShadingMode);
+  settings.Interpolate = this->PerspectiveCorrect ? scanshade::Interpolation::PerspectiveCorrect
+                                                  : scanshade::Interpolation::ScreenSpace;
+  settings.ClampIntensity = this->ClampIntensity;
+  settings.Background = static_cast<float>(this->Background);
+  settings.TwoSidedLighting = this->TwoSidedLighting;
+  if (!this->Bridge->Render(scene, settings, this->NumberOfThreads, error))
+  {
+    vtkErrorMacro(<< error);
+    return false;
+  }
+  this->Bridge->CopyFrameTo(output);
+  return true;
+}
+
+double vtkScanlineShade::GetLastRenderMilliseconds() const
+{
+  return this->Bridge->GetStats().TotalMs;
+}
+
+vtkIdType vtkScanlineShade::GetLastNumberOfTriangles() const
+{
+  return static_cast<vtkIdType>(this->Bridge->GetStats().Triangles);
+}
+
+vtkIdType vtkScanlineShade::GetLastNumberOfShadedPixels() const
+{
+  return static_cast<vtkIdType>(this->Bridge->GetStats().PixelsShaded);
+}
+
+int vtkScanlineShade::GetLastNumberOfThreads() const
+{
+  return this->Bridge->GetStats().Threads;
+}
+
+std::string vtkScanlineShade::GetLastTerms() const
+{
+  std::string joined;
+  for (const std::string& term : this->Bridge->GetStats().Terms)
+  {
+    joined += (joined.empty() ? "" : ",") + term;
+  }
+  return joined;
+}
+
+void vtkScanlineShade::GetLastStageMilliseconds(double milliseconds[4]) const
+{
+  const scanshade::RenderStats& stats = this->Bridge->GetStats();
+  milliseconds[0] = stats.SetupMs;
+  milliseconds[1] = stats.BinningMs;
+  milliseconds[2] = stats.RasterMs;
+  milliseconds[3] = stats.ShadingMs;
+}
+
+std::string vtkScanlineShade::GetLastKernel() const
+{
+  return this->Bridge->GetStats().Kernel;
+}
+
+void vtkScanlineShade::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "ImageSize: " << this->ImageSize[0] << " x " << this->ImageSize[1] << "\n";
+  os << indent << "Camera: " << (this->Camera ? "set" : "(reset on the bounds)") << "\n";
+  os << indent << "Lights: " << this->Lights->GetNumberOfItems() << "\n";
+  os << indent << "Ambient: " << this->Ambient << "\n";
+  os << indent << "Diffuse: " << this->Diffuse << "\n";
+  os << indent << "Specular: " << this->Specular << "\n";
+  os << indent << "SpecularPower: " << this->SpecularPower << "\n";
+  os << indent << "ShadingMode: " << this->ShadingMode << "\n";
+  os << indent << "PerspectiveCorrect: " << this->PerspectiveCorrect << "\n";
+  os << indent << "AttenuationMode: " << this->AttenuationMode << "\n";
+  os << indent << "AttenuationK: " << this->AttenuationK << "\n";
+  os << indent << "NormalsSource: " << this->NormalsSource << "\n";
+  os << indent << "Background: " << this->Background << "\n";
+  os << indent << "ClampIntensity: " << this->ClampIntensity << "\n";
+  os << indent << "TwoSidedLighting: " << this->TwoSidedLighting << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+}

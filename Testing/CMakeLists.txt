@@ -1,0 +1,4 @@
+add_subdirectory(Core)
+add_subdirectory(Cxx)
+add_subdirectory(Benchmarks)
+add_subdirectory(Downstream)

@@ -1,0 +1,10 @@
+# Unit tests of the VTK-free core: they link the core alone.
+foreach(test IN ITEMS TestIllumination TestRasterizerCoverage TestRenderer)
+  add_executable(${test} ${test}.cxx)
+  target_link_libraries(${test} PRIVATE ScanShadeCore)
+  find_package(Threads REQUIRED)
+  target_link_libraries(${test} PRIVATE Threads::Threads)
+  string(REPLACE "Test" "" name "${test}")
+  add_test(NAME Core.${name} COMMAND ${test})
+  set_tests_properties(Core.${name} PROPERTIES LABELS "unit")
+endforeach()

@@ -1,0 +1,168 @@
+// The illumination model against values computed by hand, term by term.
+#include "CoreTest.h"
+#include "Illumination.h"
+
+#include <glm/geometric.hpp>
+
+#include <cmath>
+#include <limits>
+
+using namespace scanshade;
+
+namespace
+{
+constexpr double kTolerance = 1e-6;
+const glm::dvec3 kEye(0.0); // evaluation is eye-relative; the tests put the eye at the origin
+
+Light Directional(const glm::dvec3& travels, double intensity = 1.0)
+{
+  Light light;
+  light.direction = travels;
+  light.intensity = intensity;
+  return light;
+}
+
+Light Point(const glm::dvec3& position, const Attenuation& attenuation, double intensity = 1.0)
+{
+  Light light;
+  light.positional = true;
+  light.position = position;
+  light.attenuation = attenuation;
+  light.intensity = intensity;
+  return light;
+}
+
+Material MakeMaterial(double ambient, double kd, double ks, double t)
+{
+  Material m;
+  m.ambient = ambient;
+  m.diffuse = kd;
+  m.specular = ks;
+  m.shininess = t;
+  return m;
+}
+
+const glm::vec3 kUp(0.0f, 0.0f, 1.0f);
+const glm::vec3 kOrigin(0.0f);
+} // namespace
+
+int main()
+{
+  // Ambient alone: Ia*ka whatever the geometry.
+  {
+    IlluminationModel model(MakeMaterial(0.25, 0.7, 0.3, 10.0), {}, kEye);
+    CHECK_NEAR(model.Evaluate(kOrigin, kUp, kUp), 0.25, kTolerance);
+  }
+  // Lambert: kd * cos(angle between n and s) for a directional light.
+  {
+    const double angle = 60.0 * M_PI / 180.0;
+    const glm::dvec3 towardsLight(std::sin(angle), 0.0, std::cos(angle));
+    IlluminationModel model(
+      MakeMaterial(0.0, 0.8, 0.0, 1.0), { Directional(-towardsLight, 2.0) }, kEye);
+    CHECK_NEAR(model.Evaluate(kOrigin, kUp, kUp), 2.0 * 0.8 * 0.5, kTolerance);
+  }
+  // Phong specular: ks * (v.r)^t with r the mirror of s; v on r gives ks, v at angle a gives cos^t.
+  {
+    const double angle = 30.0 * M_PI / 180.0;
+    const glm::dvec3 s(std::sin(angle), 0.0, std::cos(angle));
+    const glm::dvec3 r(-std::sin(angle), 0.0, std::cos(angle));
+    IlluminationModel model(MakeMaterial(0.0, 0.0, 0.5, 20.0), { Directional(-s) }, kEye);
+    CHECK_NEAR(model.Evaluate(kOrigin, kUp, glm::vec3(r)), 0.5, kTolerance);
+    const double off = 10.0 * M_PI / 180.0;
+    const glm::dvec3 v(-std::sin(angle + off), 0.0, std::cos(angle + off));
+    CHECK_NEAR(
+      model.Evaluate(kOrigin, kUp, glm::vec3(v)), 0.5 * std::pow(std::cos(off), 20.0), 1e-5);
+    // Perpendicular to r: (v.r) = 0 contributes nothing for t > 0.
+    const glm::dvec3 perpendicular = glm::normalize(glm::cross(r, glm::dvec3(0, 1, 0)));
+    CHECK_NEAR(model.Evaluate(kOrigin, kUp, glm::vec3(perpendicular)), 0.0, kTolerance);
+  }
+  // Shininess 0: 0^0 = 1 by definition, so the highlight term is ks wherever n.s > 0.
+  {
+    const glm::dvec3 s(0.0, 0.0, 1.0);
+    IlluminationModel model(MakeMaterial(0.0, 0.0, 0.4, 0.0), { Directional(-s) }, kEye);
+    const glm::vec3 sideways(1.0f, 0.0f, 0.0f); // v.r = 0
+    CHECK_NEAR(model.Evaluate(kOrigin, kUp, sideways), 0.4, kTolerance);
+  }
+  // Huge shininess: the highlight underflows to 0 off the mirror direction, stays ks on it.
+  {
+    const glm::dvec3 s(0.0, 0.0, 1.0);
+    IlluminationModel model(MakeMaterial(0.0, 0.0, 1.0, 1e6), { Directional(-s) }, kEye);
+    const float onMirror = model.Evaluate(kOrigin, kUp, kUp);
+    const float offMirror =
+      model.Evaluate(kOrigin, kUp, glm::normalize(glm::vec3(0.01f, 0.0f, 1.0f)));
+    CHECK_NEAR(onMirror, 1.0, kTolerance);
+    CHECK(std::isfinite(offMirror));
+    CHECK_NEAR(offMirror, 0.0, kTolerance);
+  }
+  // Attenuation laws for a light straight above at d = 3: lecture 1/(K+d), inverse square,
+  // VTK's general 1/(a0 + a1 d + a2 d^2), and none.
+  {
+    const glm::dvec3 above(0.0, 0.0, 3.0);
+    const Material m = MakeMaterial(0.0, 1.0, 0.0, 1.0);
+    CHECK_NEAR(IlluminationModel(m, { Point(above, Attenuation::Lecture(1.0)) }, kEye)
+                 .Evaluate(kOrigin, kUp, kUp),
+      1.0 / (1.0 + 3.0), kTolerance);
+    CHECK_NEAR(IlluminationModel(m, { Point(above, Attenuation::InverseSquare()) }, kEye)
+                 .Evaluate(kOrigin, kUp, kUp),
+      1.0 / 9.0, kTolerance);
+    CHECK_NEAR(IlluminationModel(m, { Point(above, Attenuation{ 1.0, 2.0, 3.0 }) }, kEye)
+                 .Evaluate(kOrigin, kUp, kUp),
+      1.0 / (1.0 + 6.0 + 27.0), kTolerance);
+    CHECK_NEAR(
+      IlluminationModel(m, { Point(above, Attenuation::None()) }, kEye).Evaluate(kOrigin, kUp, kUp),
+      1.0, kTolerance);
+  }
+  // The lecture's full model for a positional light at 45 degrees, viewer on the mirror ray:
+  // I = Ia ka + Ii [kd cos45 + ks 1^t] / (K + d).
+  {
+    const glm::dvec3 light(2.0, 0.0, 2.0);
+    const double d = std::sqrt(8.0);
+    const double k = 0.5;
+    IlluminationModel model(
+      MakeMaterial(0.1, 0.6, 0.3, 30.0), { Point(light, Attenuation::Lecture(k), 1.5) }, kEye);
+    const glm::vec3 v = glm::normalize(glm::vec3(-1.0f, 0.0f, 1.0f));
+    const double expected = 0.1 + 1.5 * (0.6 * std::sqrt(0.5) + 0.3) / (k + d);
+    CHECK_NEAR(model.Evaluate(kOrigin, kUp, v), expected, 1e-5);
+  }
+  // Several lights add up.
+  {
+    const Material m = MakeMaterial(0.05, 0.5, 0.0, 1.0);
+    const Light a = Directional(glm::dvec3(0.0, 0.0, -1.0), 0.6);
+    const Light b = Directional(glm::normalize(glm::dvec3(-1.0, 0.0, -1.0)), 0.8);
+    const double both = IlluminationModel(m, { a, b }, kEye).Evaluate(kOrigin, kUp, kUp);
+    CHECK_NEAR(both, 0.05 + 0.5 * 0.6 + 0.5 * 0.8 * std::sqrt(0.5), kTolerance);
+  }
+  // A light behind the surface adds neither diffuse nor a highlight, even for a viewer on r.
+  {
+    const glm::dvec3 s(0.3, 0.0, -1.0); // below the surface
+    IlluminationModel model(
+      MakeMaterial(0.0, 1.0, 1.0, 1.0), { Directional(-glm::normalize(s)) }, kEye);
+    const glm::vec3 r = glm::vec3(glm::normalize(glm::dvec3(-0.3, 0.0, -1.0)));
+    CHECK_NEAR(model.Evaluate(kOrigin, kUp, -r), 0.0, kTolerance);
+    CHECK_NEAR(model.Evaluate(kOrigin, kUp, kUp), 0.0, kTolerance);
+  }
+  // A light on the surface (d = 0) with K = 0 or the inverse-square law: finite, and the
+  // attenuation is capped at 1 / kMinAttenuationDenominator.
+  {
+    const Material m = MakeMaterial(0.0, 1.0, 1.0, 5.0);
+    for (const Attenuation& law : { Attenuation::Lecture(0.0), Attenuation::InverseSquare() })
+    {
+      const float value =
+        IlluminationModel(m, { Point(glm::dvec3(0.0), law) }, kEye).Evaluate(kOrigin, kUp, kUp);
+      CHECK(std::isfinite(value));
+      CHECK_NEAR(value, 2.0 / kMinAttenuationDenominator, 1.0); // kd*1 + ks*1, times the cap
+    }
+  }
+  // Terms: what the scene uses, and no specular work when ks = 0.
+  {
+    IlluminationModel diffuseOnly(
+      MakeMaterial(0.1, 1.0, 0.0, 30.0), { Directional({ 0, 0, -1 }) }, kEye);
+    CHECK(!diffuseOnly.UsesSpecular());
+    CHECK(diffuseOnly.Terms() == (std::vector<std::string>{ "ambient", "diffuse" }));
+    IlluminationModel full(
+      MakeMaterial(0.1, 1.0, 0.5, 30.0), { Point({ 1, 1, 1 }, Attenuation::Lecture(1.0)) }, kEye);
+    CHECK(full.Terms() ==
+      (std::vector<std::string>{ "ambient", "diffuse", "specular", "attenuation" }));
+  }
+  return coretest::Finish();
+}

@@ -1,0 +1,333 @@
+// The renderer end to end, VTK-free: Gouraud stays within its vertex intensities, the two
+// interpolations agree under parallel projection and differ under strong perspective, the
+// z-buffer keeps the nearer (and the first on ties), the near plane clips without NaN, Depth
+// is the eye-space distance, and images are bit-identical however the bands are scheduled.
+#include "CoreTest.h"
+#include "Renderer.h"
+
+#include <glm/ext/matrix_clip_space.hpp>
+#include <glm/ext/matrix_transform.hpp>
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <random>
+#include <thread>
+
+using namespace scanshade;
+
+namespace
+{
+
+Camera LookAt(const glm::dvec3& eye, const glm::dvec3& target, double fovyDegrees, double aspect,
+  double nearPlane, double farPlane, bool parallel = false, double parallelScale = 1.0)
+{
+  Camera camera;
+  const glm::dmat4 view = glm::lookAt(eye, target, glm::dvec3(0.0, 1.0, 0.0));
+  const glm::dmat4 projection = parallel
+    ? glm::ortho(-parallelScale * aspect, parallelScale * aspect, -parallelScale, parallelScale,
+        nearPlane, farPlane)
+    : glm::perspective(glm::radians(fovyDegrees), aspect, nearPlane, farPlane);
+  camera.WorldToClip = projection * view;
+  camera.Position = eye;
+  camera.ViewDirection = glm::normalize(target - eye);
+  camera.Parallel = parallel;
+  return camera;
+}
+
+Material Shiny()
+{
+  Material m;
+  m.ambient = 0.1;
+  m.diffuse = 0.6;
+  m.specular = 0.4;
+  m.shininess = 20.0;
+  return m;
+}
+
+Light PointLight(const glm::dvec3& position)
+{
+  Light light;
+  light.positional = true;
+  light.position = position;
+  return light;
+}
+
+// A bumpy height-field grid z = f(x, y) in [-1,1]^2 with its analytic normals.
+TriangleMesh Terrain(int n)
+{
+  TriangleMesh mesh;
+  for (int j = 0; j <= n; ++j)
+  {
+    for (int i = 0; i <= n; ++i)
+    {
+      const double x = -1.0 + 2.0 * i / n, y = -1.0 + 2.0 * j / n;
+      const double z = 0.2 * std::sin(3.0 * x) * std::cos(2.0 * y);
+      mesh.Points.emplace_back(x, y, z);
+      const glm::dvec3 n3(-0.6 * std::cos(3.0 * x) * std::cos(2.0 * y),
+        0.4 * std::sin(3.0 * x) * std::sin(2.0 * y), 1.0);
+      mesh.Normals.emplace_back(glm::normalize(n3));
+    }
+  }
+  for (int j = 0; j < n; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      const auto a = std::uint32_t(j * (n + 1) + i);
+      mesh.Triangles.emplace_back(a, a + 1, a + n + 2);
+      mesh.Triangles.emplace_back(a, a + n + 2, a + n + 1);
+    }
+  }
+  return mesh;
+}
+
+bool SameBits(const FrameBuffer& a, const FrameBuffer& b)
+{
+  return a.Intensity.size() == b.Intensity.size() &&
+    std::equal(a.Intensity.begin(), a.Intensity.end(), b.Intensity.begin(),
+      [](float x, float y) { return std::memcmp(&x, &y, sizeof x) == 0; }) &&
+    std::equal(a.Depth.begin(), a.Depth.end(), b.Depth.begin(),
+      [](float x, float y) { return std::memcmp(&x, &y, sizeof x) == 0; }) &&
+    a.Mask == b.Mask;
+}
+
+bool AllFinite(const FrameBuffer& f)
+{
+  for (std::size_t p = 0; p < f.Intensity.size(); ++p)
+  {
+    if (!std::isfinite(f.Intensity[p]) || (f.Mask[p] && !std::isfinite(f.Depth[p])))
+      return false;
+  }
+  return true;
+}
+
+} // namespace
+
+int main()
+{
+  const TriangleMesh terrain = Terrain(24);
+  Scene scene;
+  scene.Mesh = &terrain;
+  scene.View = LookAt({ 0.3, -2.2, 1.6 }, { 0.0, 0.0, 0.0 }, 40.0, 4.0 / 3.0, 0.1, 10.0);
+  scene.Lights = { PointLight({ -1.0, -1.0, 2.0 }) };
+  scene.Surface = Shiny();
+  RenderSettings settings;
+  settings.Width = 160;
+  settings.Height = 120;
+  Renderer renderer;
+
+  // Gouraud: each triangle alone, its pixels within the range of its three vertex intensities
+  // (computed here independently, with the model the renderer uses).
+  {
+    std::mt19937 random(7);
+    std::uniform_int_distribution<std::size_t> pick(0, terrain.Triangles.size() - 1);
+    settings.Mode = ShadingMode::Gouraud;
+    settings.TwoSidedLighting = false;
+    settings.ClampIntensity = false;
+    IlluminationModel model(scene.Surface, scene.Lights, scene.View.Position);
+    int trialsCovering = 0;
+    for (int trial = 0; trial < 25; ++trial)
+    {
+      TriangleMesh single = terrain;
+      const glm::u32vec3 t = terrain.Triangles[pick(random)];
+      single.Triangles = { t };
+      float low = 1e30f, high = -1e30f;
+      for (int k = 0; k < 3; ++k)
+      {
+        const glm::vec3 p(terrain.Points[t[k]] - scene.View.Position);
+        const float value = model.Evaluate(p, terrain.Normals[t[k]], -glm::normalize(p));
+        low = std::min(low, value);
+        high = std::max(high, value);
+      }
+      Scene one = scene;
+      one.Mesh = &single;
+      FrameBuffer frame;
+      renderer.Render(one, settings, frame);
+      int covered = 0, outside = 0;
+      for (std::size_t p = 0; p < frame.Mask.size(); ++p)
+      {
+        if (frame.Mask[p])
+        {
+          ++covered;
+          outside += frame.Intensity[p] < low || frame.Intensity[p] > high;
+        }
+      }
+      CHECK(outside == 0);
+      trialsCovering += covered > 0;
+    }
+    CHECK(trialsCovering >= 20); // most of the terrain is in view
+    settings.TwoSidedLighting = true;
+    settings.ClampIntensity = true;
+  }
+
+  // Perspective-correct and screen-space interpolation: bit-identical under a parallel
+  // projection (w = 1), clearly different under strong perspective.
+  for (ShadingMode mode : { ShadingMode::Gouraud, ShadingMode::Phong })
+  {
+    settings.Mode = mode;
+    Scene parallel = scene;
+    parallel.View = LookAt({ 0.3, -2.2, 1.6 }, { 0, 0, 0 }, 40.0, 4.0 / 3.0, 0.1, 10.0, true, 1.2);
+    FrameBuffer perspectiveCorrect, screenSpace;
+    settings.Interpolate = Interpolation::PerspectiveCorrect;
+    renderer.Render(parallel, settings, perspectiveCorrect);
+    settings.Interpolate = Interpolation::ScreenSpace;
+    renderer.Render(parallel, settings, screenSpace);
+    CHECK(SameBits(perspectiveCorrect, screenSpace));
+
+    // A coarse plane seen at a grazing angle through a wide lens.
+    TriangleMesh plane = Terrain(2);
+    for (auto& p : plane.Points)
+      p = glm::dvec3(4.0 * p.x, 4.0 * p.y, 0.0);
+    for (auto& n : plane.Normals)
+      n = glm::vec3(0.0f, 0.0f, 1.0f);
+    Scene grazing = scene;
+    grazing.Mesh = &plane;
+    grazing.View = LookAt({ 0.0, -4.5, 0.6 }, { 0.0, 0.0, 0.0 }, 90.0, 4.0 / 3.0, 0.1, 20.0);
+    grazing.Lights = { PointLight({ 0.0, -1.0, 0.5 }) };
+    settings.Interpolate = Interpolation::PerspectiveCorrect;
+    renderer.Render(grazing, settings, perspectiveCorrect);
+    settings.Interpolate = Interpolation::ScreenSpace;
+    renderer.Render(grazing, settings, screenSpace);
+    float largest = 0.0f;
+    for (std::size_t p = 0; p < perspectiveCorrect.Intensity.size(); ++p)
+      largest =
+        std::max(largest, std::abs(perspectiveCorrect.Intensity[p] - screenSpace.Intensity[p]));
+    CHECK(largest > 0.05f);
+    CHECK(perspectiveCorrect.Mask == screenSpace.Mask); // coverage never depends on it
+  }
+  settings.Interpolate = Interpolation::PerspectiveCorrect;
+
+  // Depth is the eye-space distance along the view direction: a plane facing the camera at
+  // distance 5 reads 5 everywhere it covers; the background reads +inf.
+  {
+    TriangleMesh wall;
+    wall.Points = { { -1, -1, 0 }, { 1, -1, 0 }, { 1, 1, 0 }, { -1, 1, 0 } };
+    wall.Triangles = { { 0, 1, 2 }, { 0, 2, 3 } };
+    Scene s = scene;
+    s.Mesh = &wall;
+    s.View = LookAt({ 0, 0, 5 }, { 0, 0, 0 }, 30.0, 4.0 / 3.0, 0.5, 50.0);
+    settings.Mode = ShadingMode::Flat;
+    FrameBuffer frame;
+    renderer.Render(s, settings, frame);
+    int covered = 0;
+    float worst = 0.0f;
+    bool backgroundInfinite = true;
+    for (std::size_t p = 0; p < frame.Mask.size(); ++p)
+    {
+      if (frame.Mask[p])
+      {
+        ++covered;
+        worst = std::max(worst, std::abs(frame.Depth[p] - 5.0f));
+      }
+      else
+      {
+        backgroundInfinite = backgroundInfinite && std::isinf(frame.Depth[p]);
+      }
+    }
+    CHECK(covered > 0);
+    CHECK(worst < 1e-5f);
+    CHECK(backgroundInfinite);
+  }
+
+  // The z-buffer: nearer wins whatever the order; on a tie the first cell drawn stays.
+  {
+    TriangleMesh two;
+    two.Points = { { -1, -1, 0 }, { 1, -1, 0 }, { 0, 1, 0 }, { -1, -1, 0.5 }, { 1, -1, 0.5 },
+      { 0, 1, 0.5 } };
+    two.Normals = { { 0, 0, 1 }, { 0, 0, 1 }, { 0, 0, 1 }, { 0.6f, 0, 0.8f }, { 0.6f, 0, 0.8f },
+      { 0.6f, 0, 0.8f } };
+    Scene s = scene;
+    s.Mesh = &two;
+    s.View = LookAt({ 0, 0, 5 }, { 0, 0, 0 }, 30.0, 1.0, 0.5, 50.0);
+    s.Lights = { PointLight({ 0, 0, 5 }) };
+    settings.Mode = ShadingMode::Gouraud;
+    settings.Width = settings.Height = 64;
+    auto render = [&](std::vector<glm::u32vec3> order)
+    {
+      two.Triangles = std::move(order);
+      FrameBuffer frame;
+      renderer.Render(s, settings, frame);
+      return frame;
+    };
+    const FrameBuffer nearOnly = render({ { 3, 4, 5 } });
+    CHECK(SameBits(render({ { 0, 1, 2 }, { 3, 4, 5 } }), nearOnly));
+    CHECK(SameBits(render({ { 3, 4, 5 }, { 0, 1, 2 } }), nearOnly));
+    // Tie: the same triangle position with two different normals; the first drawn shows.
+    two.Points[3].z = two.Points[4].z = two.Points[5].z = 0.0;
+    const FrameBuffer firstAlone = render({ { 0, 1, 2 } });
+    const FrameBuffer secondAlone = render({ { 3, 4, 5 } });
+    CHECK(!SameBits(firstAlone, secondAlone));
+    CHECK(SameBits(render({ { 0, 1, 2 }, { 3, 4, 5 } }), firstAlone));
+    CHECK(SameBits(render({ { 3, 4, 5 }, { 0, 1, 2 } }), secondAlone));
+    settings.Width = 160;
+    settings.Height = 120;
+  }
+
+  // The near plane: a floor reaching behind the camera is clipped in homogeneous coordinates;
+  // no NaN or infinity anywhere, and the floor covers the lower part of the image.
+  {
+    TriangleMesh floor;
+    floor.Points = { { -50, -50, 0 }, { 50, -50, 0 }, { 50, 50, 0 }, { -50, 50, 0 } };
+    floor.Normals.assign(4, glm::vec3(0, 0, 1));
+    floor.Triangles = { { 0, 1, 2 }, { 0, 2, 3 } };
+    Scene s = scene;
+    s.Mesh = &floor;
+    s.View = LookAt({ 0, 0, 1 }, { 0, 10, 0 }, 60.0, 4.0 / 3.0, 0.1, 100.0);
+    for (ShadingMode mode : { ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong })
+    {
+      settings.Mode = mode;
+      FrameBuffer frame;
+      RenderStats stats;
+      renderer.Render(s, settings, frame, &stats);
+      CHECK(AllFinite(frame));
+      CHECK(stats.TrianglesClipped == 2);
+      int bottomRow = 0, topRow = 0;
+      for (int i = 0; i < settings.Width; ++i)
+      {
+        bottomRow += frame.Mask[i];
+        topRow += frame.Mask[std::size_t(settings.Height - 1) * settings.Width + i];
+      }
+      CHECK(bottomRow == settings.Width);
+      CHECK(topRow == 0);
+    }
+  }
+
+  // Determinism: sequential, bands in reverse order one at a time, and three threads give
+  // bit-identical images.
+  {
+    settings.Mode = ShadingMode::Phong;
+    FrameBuffer sequential, reversed, threaded;
+    renderer.Render(scene, settings, sequential);
+    Renderer reverse;
+    reverse.SetParallelFor(
+      [](std::size_t count, const std::function<void(std::size_t, std::size_t)>& body)
+      {
+        for (std::size_t k = count; k-- > 0;)
+          body(k, k + 1);
+      },
+      1);
+    reverse.Render(scene, settings, reversed);
+    Renderer three;
+    three.SetParallelFor(
+      [](std::size_t count, const std::function<void(std::size_t, std::size_t)>& body)
+      {
+        std::vector<std::thread> threads;
+        for (std::size_t t = 0; t < 3; ++t)
+          threads.emplace_back(
+            [&, t]()
+            {
+              for (std::size_t k = t; k < count; k += 3)
+                body(k, k + 1);
+            });
+        for (auto& thread : threads)
+          thread.join();
+      },
+      3);
+    three.Render(scene, settings, threaded);
+    CHECK(SameBits(sequential, reversed));
+    CHECK(SameBits(sequential, threaded));
+    CHECK(AllFinite(sequential));
+  }
+  return coretest::Finish();
+}

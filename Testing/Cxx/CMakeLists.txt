@@ -1,0 +1,25 @@
+# Tests of the VTK module: filters and mapper in VTK pipelines, regression images, the command
+# line's handling of bad input.
+find_program(SCANSHADE_XVFB_RUN xvfb-run)
+
+set(vtk_test_modules
+  ScanShade::Filters VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
+  VTK::FiltersSources VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle
+  VTK::RenderingFreeType)
+
+foreach(test IN ITEMS TestScanlineShade TestScanlinePolyDataMapper)
+  add_executable(${test} ${test}.cxx)
+  target_link_libraries(${test} PRIVATE ${vtk_test_modules})
+  vtk_module_autoinit(TARGETS ${test}
+    MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)
+endforeach()
+add_test(NAME Filters.ScanlineShade COMMAND TestScanlineShade)
+add_test(NAME Filters.ScanlinePolyDataMapper COMMAND TestScanlinePolyDataMapper)
+add_test(NAME Filters.ScanlinePolyDataMapperLiveWindow
+  COMMAND ${SCANSHADE_XVFB_RUN} -a $<TARGET_FILE:TestScanlinePolyDataMapper> --live)
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/CompositorTests.cmake)
+
+include(${PROJECT_SOURCE_DIR}/cmake/ScanShadeImageTest.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/ImageTests.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/CommandLineTests.cmake)

@@ -1,0 +1,35 @@
+# The command line on bad input: exit status non-zero, exactly one line on stderr, and no
+# output file written. And thread-count determinism through the command line, bit for bit.
+set(bad "${PROJECT_SOURCE_DIR}/Data/Bad")
+set(out "${CMAKE_CURRENT_BINARY_DIR}/CommandLine")
+set(cases
+  "UnknownOption|render^^--source^^sphere^^--bogus^^-o^^${out}/unknown.png"
+  "MalformedNumber|render^^--kd^^0.7x^^-o^^${out}/malformed.png"
+  "NaNNumber|render^^--ks^^nan^^-o^^${out}/nan-number.png"
+  "MissingFile|render^^--input^^${bad}/does-not-exist.vtp^^-o^^${out}/missing.png"
+  "UnreadableFile|render^^--input^^${bad}/garbage.stl^^-o^^${out}/garbage.png"
+  "NaNCoordinates|render^^--input^^${bad}/nan-point.vtk^^-o^^${out}/nan.png"
+  "MissingPoint|render^^--input^^${bad}/missing-point.vtk^^-o^^${out}/missing-point.png"
+  "EmptyMesh|render^^--input^^${bad}/no-polygons.vtk^^-o^^${out}/empty.png"
+  "ZeroSize|render^^--size^^0x10^^-o^^${out}/zero.png"
+  "SizeBeyondCap|render^^--size^^20000x20000^^-o^^${out}/huge.png"
+  "NegativeLight|render^^--light^^1,2,3,-1^^-o^^${out}/negative.png"
+  "BadOutputExtension|render^^-o^^${out}/image.jpg"
+  "NoOutput|render^^--source^^sphere"
+  "UnknownCommand|paint^^-o^^${out}/paint.png")
+foreach(case IN LISTS cases)
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 arguments)
+  string(REGEX MATCH "-o\\^\\^[^^]+$" output_option "${arguments}")
+  string(REPLACE "-o^^" "" output "${output_option}")
+  add_test(NAME CommandLine.Rejects${name}
+    COMMAND "${CMAKE_COMMAND}" "-DSCANSHADE=$<TARGET_FILE:scanshade>" "-DARGS=${arguments}"
+      "-DOUTPUT=${output}" -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectRejected.cmake")
+endforeach()
+
+add_test(NAME CommandLine.ThreadDeterminism
+  COMMAND "${CMAKE_COMMAND}" "-DSCANSHADE=$<TARGET_FILE:scanshade>" "-DOUTPUT_DIR=${out}"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectThreadDeterminism.cmake")
+add_test(NAME CommandLine.Help COMMAND scanshade render --help)
+set_tests_properties(CommandLine.Help PROPERTIES PASS_REGULAR_EXPRESSION "--attenuation")

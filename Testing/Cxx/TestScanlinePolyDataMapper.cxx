@@ -1,0 +1,210 @@
+// vtkScanlinePolyDataMapper the way a VTK C++ pipeline uses a mapper: source, mapper, actor with
+// a vtkProperty, renderer with a camera and lights. Without a window, RenderImage() gives the
+// same image as vtkScanlineShade with the same parameters, bit for bit; the actor's matrix
+// moves the object; composite input renders. In a live window (run under xvfb-run) the image
+// appears in the frame buffer, depth-composited with an ordinary OpenGL actor.
+#include "vtkScanlinePolyDataMapper.h"
+#include "vtkScanlineShade.h"
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkCubeSource.h>
+#include <vtkFloatArray.h>
+#include <vtkImageData.h>
+#include <vtkLight.h>
+#include <vtkMultiBlockDataSet.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkSphereSource.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <cmath>
+#include <cstring>
+#include <iostream>
+
+namespace
+{
+int failures = 0;
+#define CHECK(condition)                                                                           \
+  do                                                                                               \
+  {                                                                                                \
+    if (!(condition))                                                                              \
+    {                                                                                              \
+      std::cerr << __FILE__ << ":" << __LINE__ << ": check failed: " #condition "\n";              \
+      ++failures;                                                                                  \
+    }                                                                                              \
+  } while (0)
+
+bool SameArrays(vtkImageData* a, vtkImageData* b)
+{
+  for (const char* name : { "Intensity", "Depth", "Mask" })
+  {
+    vtkDataArray* x = a->GetPointData()->GetArray(name);
+    vtkDataArray* y = b->GetPointData()->GetArray(name);
+    if (!x || !y || x->GetDataSize() != y->GetDataSize() ||
+      std::memcmp(
+        x->GetVoidPointer(0), y->GetVoidPointer(0), x->GetDataSize() * x->GetDataTypeSize()) != 0)
+      return false;
+  }
+  return true;
+}
+
+// Mean column of the covered pixels, and their count.
+double MaskCentroidX(vtkImageData* image, int* count)
+{
+  auto* mask = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetArray("Mask"));
+  const int width = image->GetDimensions()[0];
+  double sum = 0.0;
+  *count = 0;
+  for (vtkIdType i = 0; mask && i < mask->GetNumberOfTuples(); ++i)
+  {
+    if (mask->GetValue(i))
+    {
+      sum += i % width;
+      ++*count;
+    }
+  }
+  return *count ? sum / *count : -1.0;
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  const bool live = argc > 1 && std::strcmp(argv[1], "--live") == 0;
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(48);
+  sphere->SetPhiResolution(48);
+
+  vtkNew<vtkScanlinePolyDataMapper> mapper;
+  mapper->SetInputConnection(sphere->GetOutputPort());
+  mapper->SetImageSize(200, 150);
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  vtkProperty* property = actor->GetProperty();
+  property->SetInterpolationToPhong();
+  property->SetAmbient(0.2);
+  property->SetDiffuse(0.7);
+  property->SetSpecular(0.3);
+  property->SetSpecularPower(30.0);
+
+  vtkNew<vtkRenderer> renderer;
+  renderer->AddActor(actor);
+  renderer->SetAmbient(0.5, 0.5, 0.5);
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetPosition(0.0, 0.0, 3.0);
+  camera->SetFocalPoint(0.0, 0.0, 0.0);
+  camera->SetClippingRange(1.0, 10.0);
+  vtkNew<vtkLight> light;
+  light->SetLightTypeToSceneLight();
+  light->PositionalOn();
+  light->SetConeAngle(180.0);
+  light->SetPosition(1.0, 2.0, 3.0);
+  light->SetAttenuationValues(0.5, 1.0, 0.0); // the lecture's 1/(K + d), K = 0.5
+  renderer->AddLight(light);
+
+  if (!live)
+  {
+    // The same scene through vtkScanlineShade: identical, bit for bit.
+    vtkNew<vtkScanlineShade> shade;
+    shade->SetInputConnection(sphere->GetOutputPort());
+    shade->SetImageSize(200, 150);
+    shade->SetCamera(camera);
+    shade->AddLight(light);
+    shade->SetAmbient(0.2 * 0.5); // ka * Ia
+    shade->SetDiffuse(0.7);
+    shade->SetSpecular(0.3);
+    shade->SetSpecularPower(30.0);
+    for (int interpolation : { VTK_FLAT, VTK_GOURAUD, VTK_PHONG })
+    {
+      property->SetInterpolation(interpolation);
+      shade->SetShadingMode(interpolation);
+      shade->Update();
+      vtkImageData* image = mapper->RenderImage(renderer, actor);
+      CHECK(SameArrays(image, shade->GetOutput()));
+      CHECK(image->GetDimensions()[0] == 200 && image->GetDimensions()[1] == 150);
+    }
+
+    // The actor's matrix moves the sphere to the right in the image.
+    int before, after;
+    const double x0 = MaskCentroidX(mapper->RenderImage(renderer, actor), &before);
+    actor->SetPosition(0.3, 0.0, 0.0);
+    const double x1 = MaskCentroidX(mapper->RenderImage(renderer, actor), &after);
+    actor->SetPosition(0.0, 0.0, 0.0);
+    CHECK(before > 1000 && std::abs(after - before) < 0.02 * before);
+    CHECK(x1 - x0 > 15.0);
+
+    // Composite input, as ParaView hands mappers.
+    vtkNew<vtkMultiBlockDataSet> blocks;
+    sphere->Update();
+    blocks->SetBlock(0, sphere->GetOutput());
+    vtkNew<vtkScanlinePolyDataMapper> compositeMapper;
+    compositeMapper->SetInputDataObject(blocks);
+    compositeMapper->SetImageSize(200, 150);
+    actor->SetMapper(compositeMapper);
+    int compositeCount;
+    MaskCentroidX(compositeMapper->RenderImage(renderer, actor), &compositeCount);
+    CHECK(compositeCount == before);
+    const double* bounds = compositeMapper->GetBounds();
+    const double* expected = sphere->GetOutput()->GetBounds();
+    for (int k = 0; k < 6; ++k)
+      CHECK(bounds[k] == expected[k]);
+  }
+  else
+  {
+    // A live window: the sphere's CPU image, and a red cube in front of its right half.
+    property->SetInterpolationToPhong();
+    vtkNew<vtkCubeSource> cube;
+    cube->SetCenter(0.45, 0.0, 0.6);
+    cube->SetXLength(0.5);
+    cube->SetYLength(0.5);
+    cube->SetZLength(0.2);
+    vtkNew<vtkPolyDataMapper> cubeMapper;
+    cubeMapper->SetInputConnection(cube->GetOutputPort());
+    vtkNew<vtkActor> cubeActor;
+    cubeActor->SetMapper(cubeMapper);
+    cubeActor->GetProperty()->SetColor(1.0, 0.0, 0.0);
+    cubeActor->GetProperty()->LightingOff();
+    renderer->AddActor(cubeActor);
+    vtkNew<vtkRenderWindow> window;
+    window->SetSize(200, 150);
+    window->SetMultiSamples(0);
+    window->AddRenderer(renderer);
+    window->Render();
+    vtkNew<vtkUnsignedCharArray> pixels;
+    window->GetPixelData(0, 0, 199, 149, 0, pixels);
+    const unsigned char* rgb = pixels->GetPointer(0);
+    vtkImageData* image = mapper->GetOutputImage();
+    auto* intensity = vtkFloatArray::SafeDownCast(image->GetPointData()->GetArray("Intensity"));
+    auto* mask = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetArray("Mask"));
+    CHECK(intensity && mask && image->GetNumberOfPoints() == 200 * 150);
+    int grey = 0, greyWrong = 0, red = 0;
+    for (vtkIdType i = 0; intensity && mask && i < 200 * 150; ++i)
+    {
+      const unsigned char* p = &rgb[3 * i];
+      if (p[0] > 200 && p[1] < 30 && p[2] < 30)
+      {
+        ++red;
+      }
+      else if (mask->GetValue(i))
+      {
+        ++grey;
+        const double expected = 255.0 * intensity->GetValue(i);
+        greyWrong += std::abs(p[0] - expected) > 1.0 || p[0] != p[1] || p[1] != p[2];
+      }
+    }
+    std::cout << "live window: " << grey << " grey pixels from the CPU image, " << red
+              << " red pixels of the cube in front, " << greyWrong << " wrong\n";
+    CHECK(grey > 5000);
+    CHECK(red > 1000);
+    CHECK(greyWrong == 0);
+  }
+  if (failures)
+    std::cerr << failures << " check(s) failed\n";
+  else
+    std::cout << "all checks passed\n";
+  return failures ? 1 : 0;
+}

@@ -1,0 +1,266 @@
+// vtkScanlineShade in a VTK pipeline: output arrays and conventions, bad input reported with an
+// error and an empty image, composite input, and bit-identical images for any thread count.
+#include "vtkScanlineShade.h"
+
+#include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkFloatArray.h>
+#include <vtkImageData.h>
+#include <vtkLight.h>
+#include <vtkMultiBlockDataSet.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkSphereSource.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <cmath>
+#include <cstring>
+#include <iostream>
+#include <limits>
+#include <thread>
+
+namespace
+{
+int failures = 0;
+#define CHECK(condition)                                                                           \
+  do                                                                                               \
+  {                                                                                                \
+    if (!(condition))                                                                              \
+    {                                                                                              \
+      std::cerr << __FILE__ << ":" << __LINE__ << ": check failed: " #condition "\n";              \
+      ++failures;                                                                                  \
+    }                                                                                              \
+  } while (0)
+
+// Counts vtkErrorMacro reports of an object instead of printing them.
+struct ErrorCounter
+{
+  int Errors = 0;
+  vtkNew<vtkCallbackCommand> Command;
+  explicit ErrorCounter(vtkObject* object)
+  {
+    this->Command->SetClientData(this);
+    this->Command->SetCallback([](vtkObject*, unsigned long, void* self, void*)
+      { ++static_cast<ErrorCounter*>(self)->Errors; });
+    object->AddObserver(vtkCommand::ErrorEvent, this->Command);
+  }
+};
+
+vtkSmartPointer<vtkPolyData> Sphere(double x, int resolution = 32)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetCenter(x, 0.0, 0.0);
+  sphere->SetThetaResolution(resolution);
+  sphere->SetPhiResolution(resolution);
+  sphere->Update();
+  return sphere->GetOutput();
+}
+
+void Configure(vtkScanlineShade* shade)
+{
+  shade->SetImageSize(96, 64);
+  shade->SetAmbient(0.1);
+  shade->SetDiffuse(0.7);
+  shade->SetSpecular(0.3);
+  shade->SetSpecularPower(30.0);
+  vtkNew<vtkLight> light;
+  light->SetPosition(1.0, 2.0, 3.0);
+  light->PositionalOn();
+  light->SetConeAngle(180.0);
+  light->SetAttenuationValues(1.0, 0.2, 0.0);
+  shade->AddLight(light);
+}
+
+bool SameArrays(vtkImageData* a, vtkImageData* b)
+{
+  for (const char* name : { "Intensity", "Depth", "Mask" })
+  {
+    vtkDataArray* x = a->GetPointData()->GetArray(name);
+    vtkDataArray* y = b->GetPointData()->GetArray(name);
+    if (!x || !y || x->GetDataSize() != y->GetDataSize() ||
+      std::memcmp(
+        x->GetVoidPointer(0), y->GetVoidPointer(0), x->GetDataSize() * x->GetDataTypeSize()) != 0)
+      return false;
+  }
+  return true;
+}
+
+int CountMask(vtkImageData* image)
+{
+  auto* mask = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetArray("Mask"));
+  int covered = 0;
+  for (vtkIdType i = 0; mask && i < mask->GetNumberOfTuples(); ++i)
+    covered += mask->GetValue(i);
+  return covered;
+}
+
+// Runs shade on input and expects an error and an empty output.
+void ExpectRejected(vtkDataObject* input, const char* what, int width = 32, int height = 32)
+{
+  vtkNew<vtkScanlineShade> shade;
+  Configure(shade);
+  shade->SetImageSize(width, height);
+  ErrorCounter counter(shade);
+  shade->SetInputData(input);
+  shade->Update();
+  const bool rejected = counter.Errors == 1 && shade->GetOutput()->GetNumberOfPoints() == 0;
+  if (!rejected)
+  {
+    std::cerr << "not rejected: " << what << "\n";
+    ++failures;
+  }
+}
+
+} // namespace
+
+int main()
+{
+  // Output arrays, types, sizes and conventions.
+  {
+    vtkNew<vtkScanlineShade> shade;
+    Configure(shade);
+    shade->SetInputData(Sphere(0.0));
+    shade->Update();
+    vtkImageData* image = shade->GetOutput();
+    int* dims = image->GetDimensions();
+    CHECK(dims[0] == 96 && dims[1] == 64 && dims[2] == 1);
+    auto* intensity = vtkFloatArray::SafeDownCast(image->GetPointData()->GetArray("Intensity"));
+    auto* depth = vtkFloatArray::SafeDownCast(image->GetPointData()->GetArray("Depth"));
+    auto* mask = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetArray("Mask"));
+    CHECK(intensity && depth && mask);
+    CHECK(image->GetPointData()->GetScalars() == intensity);
+    bool consistent = true;
+    float low = 1.0f, high = 0.0f;
+    for (vtkIdType i = 0; intensity && depth && mask && i < intensity->GetNumberOfTuples(); ++i)
+    {
+      const bool covered = mask->GetValue(i) == 1;
+      consistent = consistent &&
+        (covered ? std::isfinite(depth->GetValue(i)) : std::isinf(depth->GetValue(i)));
+      if (covered)
+      {
+        low = std::min(low, intensity->GetValue(i));
+        high = std::max(high, intensity->GetValue(i));
+      }
+    }
+    CHECK(consistent);
+    CHECK(low >= 0.0f && high <= 1.0f && high > low);
+    // The reset camera frames the whole sphere: no covered pixel on the image border.
+    int borderCovered = 0;
+    for (int i = 0; mask && i < 96; ++i)
+      borderCovered += mask->GetValue(i) + mask->GetValue(63 * 96 + i);
+    CHECK(borderCovered == 0);
+    CHECK(CountMask(image) > 500);
+    CHECK(shade->GetLastNumberOfShadedPixels() == CountMask(image));
+    CHECK(shade->GetLastTerms() == "ambient,diffuse,specular,attenuation");
+  }
+
+  // Threads: 1, 2 and 3 give bit-identical images in all three modes.
+  for (int mode : { VTK_FLAT, VTK_GOURAUD, VTK_PHONG })
+  {
+    vtkSmartPointer<vtkImageData> images[3];
+    for (int threads = 1; threads <= 3; ++threads)
+    {
+      vtkNew<vtkScanlineShade> shade;
+      Configure(shade);
+      shade->SetImageSize(320, 240);
+      shade->SetShadingMode(mode);
+      shade->SetNumberOfThreads(threads);
+      shade->SetInputData(Sphere(0.0, 80));
+      shade->Update();
+      // vtkSMPTools' STDThread backend uses at most one thread per hardware thread.
+      const int hardware = static_cast<int>(std::thread::hardware_concurrency());
+      CHECK(shade->GetLastNumberOfThreads() == std::min(threads, std::max(hardware, 1)));
+      images[threads - 1] = shade->GetOutput();
+    }
+    CHECK(SameArrays(images[0], images[1]));
+    CHECK(SameArrays(images[0], images[2]));
+  }
+
+  // Composite input: two spheres in a multiblock cover what each covers alone.
+  {
+    vtkNew<vtkMultiBlockDataSet> blocks;
+    blocks->SetBlock(0, Sphere(-0.8));
+    blocks->SetBlock(1, Sphere(0.8));
+    vtkNew<vtkCamera> camera;
+    camera->SetPosition(0.0, 0.0, 6.0);
+    camera->SetClippingRange(1.0, 20.0);
+    int alone = 0;
+    for (double x : { -0.8, 0.8 })
+    {
+      vtkNew<vtkScanlineShade> shade;
+      Configure(shade);
+      shade->SetCamera(camera);
+      shade->SetInputData(Sphere(x));
+      shade->Update();
+      alone += CountMask(shade->GetOutput());
+    }
+    vtkNew<vtkScanlineShade> shade;
+    Configure(shade);
+    shade->SetCamera(camera);
+    shade->SetInputData(blocks);
+    shade->Update();
+    CHECK(alone > 0 && CountMask(shade->GetOutput()) == alone);
+  }
+
+  // Bad input: each one error and an empty image.
+  {
+    vtkSmartPointer<vtkPolyData> nan = Sphere(0.0, 8);
+    nan->GetPoints()->SetPoint(3, std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0);
+    ExpectRejected(nan, "NaN coordinate");
+
+    vtkSmartPointer<vtkPolyData> infinite = Sphere(0.0, 8);
+    infinite->GetPoints()->SetPoint(0, 0.0, std::numeric_limits<double>::infinity(), 0.0);
+    ExpectRejected(infinite, "infinite coordinate");
+
+    vtkNew<vtkPolyData> missing;
+    vtkNew<vtkPoints> points;
+    points->InsertNextPoint(0, 0, 0);
+    points->InsertNextPoint(1, 0, 0);
+    points->InsertNextPoint(0, 1, 0);
+    missing->SetPoints(points);
+    vtkNew<vtkCellArray> cells;
+    const vtkIdType ids[3] = { 0, 1, 7 };
+    cells->InsertNextCell(3, ids);
+    missing->SetPolys(cells);
+    ExpectRejected(missing, "cell referencing a missing point");
+
+    vtkSmartPointer<vtkPolyData> shortNormals = Sphere(0.0, 8);
+    shortNormals->GetPointData()->GetNormals()->SetNumberOfTuples(5);
+    ExpectRejected(shortNormals, "normals of the wrong length");
+
+    ExpectRejected(Sphere(0.0, 8), "an image of 0 x 10", 0, 10);
+    ExpectRejected(Sphere(0.0, 8), "an image beyond the cap", 20000, 20000);
+
+    vtkNew<vtkScanlineShade> shade;
+    Configure(shade);
+    vtkNew<vtkLight> negative;
+    negative->SetIntensity(-1.0);
+    shade->AddLight(negative);
+    ErrorCounter counter(shade);
+    shade->SetInputData(Sphere(0.0, 8));
+    shade->Update();
+    CHECK(counter.Errors == 1 && shade->GetOutput()->GetNumberOfPoints() == 0);
+  }
+
+  // Empty polydata is not an error: an image of background only.
+  {
+    vtkNew<vtkPolyData> empty;
+    vtkNew<vtkScanlineShade> shade;
+    Configure(shade);
+    ErrorCounter counter(shade);
+    shade->SetInputData(empty);
+    shade->Update();
+    CHECK(counter.Errors == 0);
+    CHECK(shade->GetOutput()->GetNumberOfPoints() == 96 * 64);
+    CHECK(CountMask(shade->GetOutput()) == 0);
+  }
+
+  if (failures)
+    std::cerr << failures << " check(s) failed\n";
+  else
+    std::cout << "all checks passed\n";
+  return failures ? 1 : 0;
+}
