@@ -66,6 +66,8 @@ struct RenderOptions
   std::string AttenuationLaw = "none";
   double AttenuationK = 1.0;
   std::string Normals = "input";
+  double FeatureAngle = 30.0;
+  std::string RegionArray;
   double Background = 0.0;
   bool Clamp = true;
   int Threads = 0;
@@ -150,6 +152,14 @@ RenderOptions ParseRenderOptions(int argc, char** argv, int first, bool needOutp
       o.AttenuationK = ParseNumber(args.Value(option), option);
     else if (option == "--normals")
       o.Normals = ParseChoice(args.Value(option), option, { "input", "averaged", "face" });
+    else if (option == "--feature-angle")
+    {
+      o.FeatureAngle = ParseNumber(args.Value(option), option);
+      if (o.FeatureAngle < 0.0 || o.FeatureAngle > 180.0)
+        throw UsageError("--feature-angle must lie between 0 and 180 degrees");
+    }
+    else if (option == "--region-array")
+      o.RegionArray = args.Value(option);
     else if (option == "--background")
       o.Background = ParseNumber(args.Value(option), option);
     else if (option == "--no-clamp")
@@ -299,6 +309,8 @@ void Configure(vtkScanlineShade* shade, const RenderOptions& o)
   shade->SetNormalsSource(o.Normals == "averaged" ? vtkScanlineShade::NORMALS_AVERAGED
       : o.Normals == "face"                       ? vtkScanlineShade::NORMALS_FACE
                                                   : vtkScanlineShade::NORMALS_INPUT);
+  shade->SetFeatureAngle(o.FeatureAngle);
+  shade->SetRegionArrayName(o.RegionArray.empty() ? nullptr : o.RegionArray.c_str());
   shade->SetBackground(o.Background);
   shade->SetClampIntensity(o.Clamp);
   shade->SetNumberOfThreads(o.Threads);
@@ -417,7 +429,10 @@ Image and camera
 Shading
   --mode flat|gouraud|phong            (default phong)
   --interpolation perspective|screen   perspective-correct or the lecture's 2D shortcut
-  --normals input|averaged|face        vertex normals for Gouraud/Phong (default input)
+  --normals input|averaged|face        vertex normals for Gouraud/Phong (default input: the
+                                       input's, or averaged where it has none)
+  --feature-angle DEG       averaged normals: edges sharper than DEG separate surfaces (default 30)
+  --region-array NAME       averaged normals: an integer cell array of surface labels
 Lights (with none, a headlight)
   --light x,y,z[,I]              positional light at x,y,z of intensity I (default 1)
   --directional-light dx,dy,dz[,I]  a light travelling along dx,dy,dz

@@ -1,5 +1,6 @@
 # The ScanShade::Filters VTK module. Core/ (VTK-free) is linked in privately.
 set(classes
+  vtkBoundaryAwareNormals
   vtkScanlineDepthCompositor
   vtkScanlinePolyDataMapper
   vtkScanlineShade)
@@ -13,5 +14,5 @@ vtk_module_add_module(ScanShade::Filters
   CLASSES ${classes}
   SOURCES ${private_sources}
   PRIVATE_HEADERS ${private_headers})
-vtk_module_link(ScanShade::Filters PRIVATE "$<BUILD_INTERFACE:ScanShadeCore>")
+vtk_module_link(ScanShade::Filters PRIVATE "$<BUILD_INTERFACE:ScanShadeCore>" OpenMeshCore)
 vtk_module_include(ScanShade::Filters PRIVATE "$<BUILD_INTERFACE:${GLM_INCLUDE_DIR}>")

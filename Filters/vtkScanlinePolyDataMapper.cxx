@@ -33,6 +33,7 @@ vtkScanlinePolyDataMapper::vtkScanlinePolyDataMapper()
 
 vtkScanlinePolyDataMapper::~vtkScanlinePolyDataMapper()
 {
+  this->SetRegionArrayName(nullptr);
   this->Image->Delete();
 }
 
@@ -112,6 +113,9 @@ bool vtkScanlinePolyDataMapper::Render(vtkRenderer* renderer, vtkActor* actor, c
   scanshade::MeshRequest request;
   request.Normals = static_cast<scanshade::NormalsSource>(this->NormalsSource);
   request.NeedsNormals = interpolation != VTK_FLAT;
+  request.FeatureAngle = this->FeatureAngle;
+  request.Splitting = this->Splitting;
+  request.RegionArray = this->RegionArrayName ? this->RegionArrayName : "";
   if (!this->Bridge->UpdateMesh(this->GetInputDataObject(0, 0), request, error))
   {
     vtkErrorMacro(<< error);
@@ -203,6 +207,10 @@ void vtkScanlinePolyDataMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AttenuationMode: " << this->AttenuationMode << "\n";
   os << indent << "AttenuationK: " << this->AttenuationK << "\n";
   os << indent << "NormalsSource: " << this->NormalsSource << "\n";
+  os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
+  os << indent << "Splitting: " << this->Splitting << "\n";
+  os << indent << "RegionArrayName: " << (this->RegionArrayName ? this->RegionArrayName : "(none)")
+     << "\n";
   os << indent << "ClampIntensity: " << this->ClampIntensity << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "DrawInWindow: " << this->DrawInWindow << "\n";

@@ -60,7 +60,8 @@ public:
   /// As in vtkScanlineShade: perspective-correct interpolation (default on), an override of the
   /// lights' attenuation (default vtkScanlineShade::ATTENUATION_FROM_LIGHTS) and its K, where
   /// vertex normals come from (default vtkScanlineShade::NORMALS_INPUT), clamping to [0,1]
-  /// (default on), threads (0: vtkSMPTools' default).
+  /// (default on), threads (0: vtkSMPTools' default), and how averaged normals split
+  /// surfaces (feature angle 30 degrees, splitting on, no region array).
   vtkSetMacro(PerspectiveCorrect, bool);
   vtkGetMacro(PerspectiveCorrect, bool);
   vtkBooleanMacro(PerspectiveCorrect, bool);
@@ -70,6 +71,13 @@ public:
   vtkGetMacro(AttenuationK, double);
   vtkSetClampMacro(NormalsSource, int, 0, 2);
   vtkGetMacro(NormalsSource, int);
+  vtkSetClampMacro(FeatureAngle, double, 0.0, 180.0);
+  vtkGetMacro(FeatureAngle, double);
+  vtkSetMacro(Splitting, bool);
+  vtkGetMacro(Splitting, bool);
+  vtkBooleanMacro(Splitting, bool);
+  vtkSetStringMacro(RegionArrayName);
+  vtkGetStringMacro(RegionArrayName);
   vtkSetMacro(ClampIntensity, bool);
   vtkGetMacro(ClampIntensity, bool);
   vtkBooleanMacro(ClampIntensity, bool);
@@ -101,6 +109,9 @@ protected:
   int AttenuationMode = 0;
   double AttenuationK = 1.0;
   int NormalsSource = 0;
+  double FeatureAngle = 30.0;
+  bool Splitting = true;
+  char* RegionArrayName = nullptr;
   bool ClampIntensity = true;
   int NumberOfThreads = 0;
   bool DrawInWindow = true;

@@ -1,5 +1,8 @@
 #include "vtkScanlineRenderBridge.h"
 
+#include "vtkBoundaryAwareNormals.h"
+
+#include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
@@ -213,12 +216,25 @@ public:
 
   bool Append(vtkPolyData* input)
   {
+    // Averaged normals (asked for, or missing from the input) come with their own points: a
+    // point is split once per surface meeting at it. Extraction then reads that output.
+    vtkSmartPointer<vtkPolyData> source = input;
+    const bool averaged = this->Request.Normals == NormalsSource::Averaged ||
+      (this->Request.Normals == NormalsSource::Input && !input->GetPointData()->GetNormals());
+    if (this->Request.NeedsNormals && averaged && input->GetNumberOfPoints() > 0)
+    {
+      source = this->AverageNormals(input);
+      if (!source)
+      {
+        return false;
+      }
+    }
     TriangleMesh leaf;
-    if (!this->ExtractPoints(input, leaf) || !this->ExtractTriangles(input, leaf))
+    if (!this->ExtractPoints(source, leaf) || !this->ExtractTriangles(source, leaf))
     {
       return false;
     }
-    if (this->Request.NeedsNormals && !this->ExtractNormals(input, leaf))
+    if (this->Request.NeedsNormals && !this->ExtractNormals(source, leaf))
     {
       return false;
     }
@@ -239,6 +255,38 @@ public:
   }
 
 private:
+  vtkSmartPointer<vtkPolyData> AverageNormals(vtkPolyData* input)
+  {
+    this->Normals->SetInputData(input);
+    this->Normals->SetFeatureAngle(this->Request.FeatureAngle);
+    this->Normals->SetSplitting(this->Request.Splitting);
+    this->Normals->SetRegionArrayName(
+      this->Request.RegionArray.empty() ? nullptr : this->Request.RegionArray.c_str());
+    std::string normalsError;
+    vtkNew<vtkCallbackCommand> onError;
+    onError->SetClientData(&normalsError);
+    onError->SetCallback(
+      [](vtkObject*, unsigned long, void* message, void* text)
+      {
+        // "ERROR: In file, line N\nvtkBoundaryAwareNormals (0x..): what\n\n": keep "what".
+        std::string line(static_cast<const char*>(text));
+        const std::size_t at = line.find("): ");
+        line = at == std::string::npos ? line : line.substr(at + 3);
+        *static_cast<std::string*>(message) = line.substr(0, line.find('\n'));
+      });
+    const unsigned long tag = this->Normals->AddObserver(vtkCommand::ErrorEvent, onError);
+    this->Normals->Update();
+    this->Normals->RemoveObserver(tag);
+    if (!normalsError.empty())
+    {
+      this->Error = normalsError;
+      return nullptr;
+    }
+    vtkSmartPointer<vtkPolyData> output = this->Normals->GetOutput();
+    this->Normals->SetInputData(nullptr); // hold no reference to the caller's data
+    return output;
+  }
+
   bool ExtractPoints(vtkPolyData* input, TriangleMesh& leaf)
   {
     const vtkIdType count = input->GetNumberOfPoints();
@@ -355,7 +403,7 @@ private:
   bool ExtractNormals(vtkPolyData* input, TriangleMesh& leaf)
   {
     vtkDataArray* normals = input->GetPointData()->GetNormals();
-    if (this->Request.Normals == NormalsSource::Input && normals)
+    if (this->Request.Normals != NormalsSource::Face && normals)
     {
       if (normals->GetNumberOfComponents() != 3 ||
         normals->GetNumberOfTuples() != input->GetNumberOfPoints())
@@ -396,6 +444,7 @@ private:
       leaf = std::move(faceted);
       return true;
     }
+    // Reached only for an input without points: nothing to average.
     leaf.Normals = AveragedVertexNormals(leaf);
     return true;
   }
@@ -405,6 +454,7 @@ private:
   std::string& Error;
   vtkNew<vtkPolygon> Polygon;
   vtkNew<vtkIdList> Triangles;
+  vtkNew<vtkBoundaryAwareNormals> Normals;
 };
 
 } // namespace

@@ -30,6 +30,8 @@ enum class NormalsSource
   Averaged, // always averaged over each surface (the lecture's vertex normal)
   Face      // each triangle's own normal: Gouraud and Phong then look faceted
 };
+// Averaged normals come from vtkBoundaryAwareNormals: the average over the triangles of the
+// same surface, points split where surfaces meet (feature angle, region labels, boundaries).
 
 /// An override of every positional light's AttenuationValues, or none.
 struct AttenuationOverride
@@ -52,10 +54,15 @@ AttenuationOverride MakeAttenuationOverride(AttenuationLaw law, double k);
 struct MeshRequest
 {
   NormalsSource Normals = NormalsSource::Input;
-  bool NeedsNormals = true; // flat shading asks for none
+  bool NeedsNormals = true;   // flat shading asks for none
+  double FeatureAngle = 30.0; // degrees; surfaces split at sharper edges
+  bool Splitting = true;      // off: only region labels and boundaries split
+  std::string RegionArray;    // integer cell array of surface labels, or empty
   bool operator==(const MeshRequest& other) const
   {
-    return this->Normals == other.Normals && this->NeedsNormals == other.NeedsNormals;
+    return this->Normals == other.Normals && this->NeedsNormals == other.NeedsNormals &&
+      this->FeatureAngle == other.FeatureAngle && this->Splitting == other.Splitting &&
+      this->RegionArray == other.RegionArray;
   }
 };
 

@@ -27,6 +27,7 @@ vtkScanlineShade::vtkScanlineShade()
 vtkScanlineShade::~vtkScanlineShade()
 {
   this->SetCamera(nullptr);
+  this->SetRegionArrayName(nullptr);
   this->Lights->Delete();
 }
 
@@ -97,6 +98,9 @@ bool vtkScanlineShade::Render(vtkDataObject* input, vtkImageData* output)
   scanshade::MeshRequest request;
   request.Normals = static_cast<scanshade::NormalsSource>(this->NormalsSource);
   request.NeedsNormals = this->ShadingMode != VTK_FLAT;
+  request.FeatureAngle = this->FeatureAngle;
+  request.Splitting = this->Splitting;
+  request.RegionArray = this->RegionArrayName ? this->RegionArrayName : "";
   if (!this->Bridge->UpdateMesh(input, request, error))
   {
     vtkErrorMacro(<< error);
@@ -207,6 +211,10 @@ void vtkScanlineShade::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AttenuationMode: " << this->AttenuationMode << "\n";
   os << indent << "AttenuationK: " << this->AttenuationK << "\n";
   os << indent << "NormalsSource: " << this->NormalsSource << "\n";
+  os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
+  os << indent << "Splitting: " << this->Splitting << "\n";
+  os << indent << "RegionArrayName: " << (this->RegionArrayName ? this->RegionArrayName : "(none)")
+     << "\n";
   os << indent << "Background: " << this->Background << "\n";
   os << indent << "ClampIntensity: " << this->ClampIntensity << "\n";
   os << indent << "TwoSidedLighting: " << this->TwoSidedLighting << "\n";

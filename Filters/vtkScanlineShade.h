@@ -130,6 +130,19 @@ public:
   ///@}
 
   ///@{
+  /// How averaged normals (vtkBoundaryAwareNormals) decide what is one surface: the feature
+  /// angle in degrees (default 30) and whether it splits at all (default on), and an integer
+  /// cell array of surface labels (default none).
+  vtkSetClampMacro(FeatureAngle, double, 0.0, 180.0);
+  vtkGetMacro(FeatureAngle, double);
+  vtkSetMacro(Splitting, bool);
+  vtkGetMacro(Splitting, bool);
+  vtkBooleanMacro(Splitting, bool);
+  vtkSetStringMacro(RegionArrayName);
+  vtkGetStringMacro(RegionArrayName);
+  ///@}
+
+  ///@{
   /// Background intensity (default 0), clamping of Intensity to [0,1] (default on), VTK's
   /// two-sided lighting (default on: a normal facing away from the viewer is flipped).
   vtkSetMacro(Background, double);
@@ -183,6 +196,9 @@ protected:
   int AttenuationMode = ATTENUATION_FROM_LIGHTS;
   double AttenuationK = 1.0;
   int NormalsSource = NORMALS_INPUT;
+  double FeatureAngle = 30.0;
+  bool Splitting = true;
+  char* RegionArrayName = nullptr;
   double Background = 0.0;
   bool ClampIntensity = true;
   bool TwoSidedLighting = true;

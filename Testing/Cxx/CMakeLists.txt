@@ -19,6 +19,7 @@ add_test(NAME Filters.ScanlinePolyDataMapperLiveWindow
   COMMAND ${SCANSHADE_XVFB_RUN} -a $<TARGET_FILE:TestScanlinePolyDataMapper> --live)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/CompositorTests.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/NormalsTests.cmake)
 
 include(${PROJECT_SOURCE_DIR}/cmake/ScanShadeImageTest.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/ImageTests.cmake)

@@ -39,3 +39,9 @@ scanshade_add_image_test(NAME Image.Torus-phong
 scanshade_add_image_test(NAME Image.Cube-flat
   ARGS --source cube --mode flat --size 200x200 --camera-position 2,1.5,2.5 --light 3,4,5
   BASELINE "${baseline}/Cube-flat.png")
+# Averaged normals from vtkBoundaryAwareNormals: the cube's 8 shared corners split per face at
+# the 30-degree feature angle, so Gouraud keeps the faces flat-looking and the edges sharp.
+scanshade_add_image_test(NAME Image.CubeAveragedNormals-gouraud
+  ARGS --source cube --mode gouraud --normals averaged --size 200x200 --camera-position 2,1.5,2.5
+    --light 3,4,5
+  BASELINE "${baseline}/CubeAveragedNormals-gouraud.png")
