@@ -193,6 +193,21 @@ double vtkScanlinePolyDataMapper::GetLastRenderMilliseconds() const
   return this->Bridge->GetStats().TotalMs;
 }
 
+void vtkScanlinePolyDataMapper::GetLastStageMilliseconds(double milliseconds[4]) const
+{
+  scanshade::GetStageMilliseconds(this->Bridge->GetStats(), milliseconds);
+}
+
+vtkIdType vtkScanlinePolyDataMapper::GetLastNumberOfShadedPixels() const
+{
+  return static_cast<vtkIdType>(this->Bridge->GetStats().PixelsShaded);
+}
+
+std::string vtkScanlinePolyDataMapper::GetLastKernel() const
+{
+  return this->Bridge->GetStats().Kernel;
+}
+
 void vtkScanlinePolyDataMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->Compositor->ReleaseGraphicsResources(window);

@@ -25,6 +25,7 @@
 #include "vtkSmartPointer.h" // For vtkSmartPointer
 
 #include <memory> // For std::unique_ptr
+#include <string> // For std::string
 
 class vtkImageData;
 class vtkScanlineDepthCompositor;
@@ -93,8 +94,13 @@ public:
   vtkBooleanMacro(DrawInWindow, bool);
   ///@}
 
-  /// Milliseconds of the last CPU render.
+  ///@{
+  /// Figures of the last CPU render, as vtkScanlineShade gives them.
   double GetLastRenderMilliseconds() const;
+  void GetLastStageMilliseconds(double milliseconds[4]) const;
+  vtkIdType GetLastNumberOfShadedPixels() const;
+  std::string GetLastKernel() const;
+  ///@}
 
   void ReleaseGraphicsResources(vtkWindow* window) override;
   void ComputeBounds() override;

@@ -503,6 +503,23 @@ bool RenderBridge::UpdateMesh(vtkDataObject* input, const MeshRequest& request, 
   return true;
 }
 
+void GetStageMilliseconds(const RenderStats& stats, double milliseconds[4])
+{
+  milliseconds[0] = stats.SetupMs;
+  milliseconds[1] = stats.BinningMs;
+  milliseconds[2] = stats.RasterMs;
+  milliseconds[3] = stats.ShadingMs;
+}
+
+void RenderBridge::InScope(const std::function<void()>& work) const
+{
+  // ParaView's VTK defaults to the Sequential backend although STDThread is compiled in.
+  const char* backend = vtkSMPTools::GetBackend();
+  const std::string useBackend =
+    backend && std::strcmp(backend, "Sequential") == 0 ? "STDThread" : (backend ? backend : "");
+  vtkSMPTools::LocalScope(vtkSMPTools::Config{ this->Threads, useBackend, false }, work);
+}
+
 bool RenderBridge::GetBounds(double bounds[6]) const
 {
   if (this->Mesh.Points.empty())
@@ -565,26 +582,45 @@ bool RenderBridge::Render(
 namespace
 {
 
+// Copies values into an array for the image. The array of the previous frame is reused when
+// nothing holds it but the bridge (and the very image being refilled): a frame at an unchanged
+// size then neither allocates nor faults in fresh pages, and an array a caller kept from an
+// earlier frame is never overwritten. The copy is split among vtkSMPTools' threads.
 template <class ArrayType, class Value>
-void CopyArray(vtkImageData* image, const char* name, const std::vector<Value>& values)
+void CopyArray(vtkSmartPointer<ArrayType>& kept, vtkImageData* image, const char* name,
+  const std::vector<Value>& values)
 {
-  vtkNew<ArrayType> array;
-  array->SetName(name);
-  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
-  std::memcpy(array->GetPointer(0), values.data(), values.size() * sizeof(Value));
-  image->GetPointData()->AddArray(array);
+  const auto count = static_cast<vtkIdType>(values.size());
+  const bool heldByImage = kept && image->GetPointData()->GetArray(name) == kept.Get();
+  const bool free = kept && kept->GetReferenceCount() == (heldByImage ? 2 : 1);
+  if (!free || kept->GetNumberOfTuples() != count)
+  {
+    kept = vtkSmartPointer<ArrayType>::New();
+    kept->SetName(name);
+    kept->SetNumberOfTuples(count);
+  }
+  Value* target = kept->GetPointer(0);
+  vtkSMPTools::For(0, count, 1 << 16,
+    [&](vtkIdType begin, vtkIdType end)
+    { std::memcpy(target + begin, values.data() + begin, (end - begin) * sizeof(Value)); });
+  kept->Modified();
+  image->GetPointData()->AddArray(kept); // replaces an array of the same name
 }
 
 } // namespace
 
-void RenderBridge::CopyFrameTo(vtkImageData* image) const
+void RenderBridge::CopyFrameTo(vtkImageData* image)
 {
   image->SetExtent(0, this->Frame.Width - 1, 0, this->Frame.Height - 1, 0, 0);
   image->SetSpacing(1.0, 1.0, 1.0);
   image->SetOrigin(0.0, 0.0, 0.0);
-  CopyArray<vtkFloatArray>(image, "Intensity", this->Frame.Intensity);
-  CopyArray<vtkFloatArray>(image, "Depth", this->Frame.Depth);
-  CopyArray<vtkUnsignedCharArray>(image, "Mask", this->Frame.Mask);
+  this->InScope(
+    [&]()
+    {
+      CopyArray(this->KeptIntensity, image, "Intensity", this->Frame.Intensity);
+      CopyArray(this->KeptDepth, image, "Depth", this->Frame.Depth);
+      CopyArray(this->KeptMask, image, "Mask", this->Frame.Mask);
+    });
   image->GetPointData()->SetActiveScalars("Intensity");
 }
 

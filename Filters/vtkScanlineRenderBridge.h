@@ -8,7 +8,12 @@
 
 #include "Core/Renderer.h"
 
+#include <vtkFloatArray.h>   // For vtkSmartPointer<vtkFloatArray>
+#include <vtkSmartPointer.h> // For the kept arrays
 #include <vtkType.h>
+#include <vtkUnsignedCharArray.h> // For vtkSmartPointer<vtkUnsignedCharArray>
+
+#include <functional>
 
 #include <string>
 #include <vector>
@@ -85,6 +90,9 @@ void ResetCamera(vtkCamera* camera, const double bounds[6], double aspect);
 /// Ia * ka with Ia the luminance of the renderer's ambient colour.
 Material ConvertProperty(vtkProperty* property, const double rendererAmbient[3]);
 
+/// Setup, binning, rasterization and shading milliseconds of a render, in that order.
+void GetStageMilliseconds(const RenderStats& stats, double milliseconds[4]);
+
 class RenderBridge
 {
 public:
@@ -105,9 +113,12 @@ public:
   const RenderStats& GetStats() const { return this->Stats; }
 
   /// Copies the last frame into image: Intensity (active scalars), Depth and Mask point arrays.
-  void CopyFrameTo(vtkImageData* image) const;
+  void CopyFrameTo(vtkImageData* image);
 
 private:
+  // Runs work with the thread count of the last Render and a threaded vtkSMPTools backend.
+  void InScope(const std::function<void()>& work) const;
+
   TriangleMesh Mesh;
   const vtkDataObject* MeshInput = nullptr;
   vtkMTimeType MeshInputTime = 0;
@@ -116,6 +127,11 @@ private:
   Renderer Core;
   FrameBuffer Frame;
   RenderStats Stats;
+  int Threads = 0;
+  // The output arrays of the last frame, reused while no one else holds them.
+  vtkSmartPointer<vtkFloatArray> KeptIntensity;
+  vtkSmartPointer<vtkFloatArray> KeptDepth;
+  vtkSmartPointer<vtkUnsignedCharArray> KeptMask;
 };
 
 } // namespace scanshade

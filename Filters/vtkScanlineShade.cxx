@@ -184,11 +184,7 @@ std::string vtkScanlineShade::GetLastTerms() const
 
 void vtkScanlineShade::GetLastStageMilliseconds(double milliseconds[4]) const
 {
-  const scanshade::RenderStats& stats = this->Bridge->GetStats();
-  milliseconds[0] = stats.SetupMs;
-  milliseconds[1] = stats.BinningMs;
-  milliseconds[2] = stats.RasterMs;
-  milliseconds[3] = stats.ShadingMs;
+  scanshade::GetStageMilliseconds(this->Bridge->GetStats(), milliseconds);
 }
 
 std::string vtkScanlineShade::GetLastKernel() const

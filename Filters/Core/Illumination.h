@@ -6,8 +6,11 @@
 // origin keep float precision where the lighting is computed.
 #pragma once
 
+#include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -63,17 +66,6 @@ public:
   IlluminationModel(
     const Material& material, const std::vector<Light>& lights, const glm::dvec3& eye);
 
-  /// Intensity at eye-relative point p with unit normal n and unit vector v towards the viewer.
-  float Evaluate(const glm::vec3& p, const glm::vec3& n, const glm::vec3& v) const;
-
-  bool UsesSpecular() const { return this->Specular > 0.0f && !this->Lights.empty(); }
-  bool UsesAttenuation() const;
-  bool HasPositionalLight() const;
-  std::size_t GetNumberOfLights() const { return this->Lights.size(); }
-  /// The model terms this scene uses, e.g. {"ambient","diffuse","specular","attenuation"}.
-  std::vector<std::string> Terms() const;
-
-private:
   struct PreparedLight
   {
     bool positional;
@@ -88,11 +80,101 @@ private:
     float a0, a1, a2;
   };
 
+  /// Intensity at eye-relative point p with unit normal n and unit vector v towards the viewer.
+  float Evaluate(const glm::vec3& p, const glm::vec3& n, const glm::vec3& v) const
+  {
+    float intensity = this->Ambient;
+    for (const PreparedLight& light : this->Lights)
+    {
+      intensity += this->LightTerm(
+        light, light.positional, light.attenuated, light.spot, this->Specular > 0.0f, p, n, v);
+    }
+    return intensity;
+  }
+
+  /// The same model for a scene of one light whose kind is known at compile time: the terms a
+  /// scene does not use vanish at compile time. The arithmetic is LightTerm's, operation for
+  /// operation, so the result is bit-identical to Evaluate's.
+  template <bool Positional, bool Attenuated, bool Specular>
+  float EvaluateOneLight(const glm::vec3& p, const glm::vec3& n, const glm::vec3& v) const
+  {
+    const PreparedLight& light = this->Lights.front();
+    return this->Ambient +
+      this->LightTerm(light, Positional, Attenuated, light.spot, Specular, p, n, v);
+  }
+
+  bool UsesSpecular() const { return this->Specular > 0.0f && !this->Lights.empty(); }
+  bool UsesAttenuation() const;
+  bool HasPositionalLight() const;
+  const std::vector<PreparedLight>& GetLights() const { return this->Lights; }
+  std::size_t GetNumberOfLights() const { return this->Lights.size(); }
+  /// The model terms this scene uses, e.g. {"ambient","diffuse","specular","attenuation"}.
+  std::vector<std::string> Terms() const;
+
+private:
+  // One light's Ii * att * [kd n.s + ks (v.r)^t]; the flags equal the light's own (or are known
+  // constants equal to them), so branches taken never change the arithmetic.
+  inline float LightTerm(const PreparedLight& light, bool positional, bool attenuated, bool spot,
+    bool specular, const glm::vec3& p, const glm::vec3& n, const glm::vec3& v) const;
+
   float Ambient = 0.0f;
   float Diffuse = 0.0f;
   float Specular = 0.0f;
   float Shininess = 1.0f;
   std::vector<PreparedLight> Lights;
 };
+
+/// (v.r)^t for v.r in [0,1]: 0^0 = 1 by definition, pow underflows to 0 for huge t (never NaN),
+/// and no pow is spent where v.r = 0.
+inline float SpecularFactor(float vr, float shininess)
+{
+  if (shininess == 0.0f)
+  {
+    return 1.0f;
+  }
+  return vr > 0.0f ? std::pow(vr, shininess) : 0.0f;
+}
+
+float IlluminationModel::LightTerm(const PreparedLight& light, bool positional, bool attenuated,
+  bool spot, bool specular, const glm::vec3& p, const glm::vec3& n, const glm::vec3& v) const
+{
+  glm::vec3 s = light.towardsLight;
+  float attenuation = 1.0f;
+  if (positional)
+  {
+    const glm::vec3 toLight = light.position - p;
+    const float d = std::sqrt(glm::dot(toLight, toLight));
+    // A light exactly on the surface has no direction: take the normal (full diffuse), the
+    // limit of the model as the light approaches along the normal.
+    s = d > 0.0f ? toLight / d : n;
+    if (attenuated)
+    {
+      const float denominator = light.a0 + d * (light.a1 + d * light.a2);
+      attenuation = 1.0f / std::max(denominator, static_cast<float>(kMinAttenuationDenominator));
+    }
+    if (spot)
+    {
+      const float spotCos = -glm::dot(s, light.spotAxis);
+      if (spotCos < light.spotCosCutoff)
+      {
+        return 0.0f;
+      }
+      attenuation *= std::pow(spotCos, light.spotExponent);
+    }
+  }
+  const float ns = glm::dot(n, s);
+  if (!(ns > 0.0f))
+  {
+    return 0.0f; // no diffuse and no highlight through the back of the surface
+  }
+  float term = this->Diffuse * ns;
+  if (specular)
+  {
+    const glm::vec3 r = (2.0f * ns) * n - s;
+    const float vr = std::min(std::max(glm::dot(v, r), 0.0f), 1.0f);
+    term += this->Specular * SpecularFactor(vr, this->Shininess);
+  }
+  return light.intensity * (attenuation * term);
+}
 
 } // namespace scanshade

@@ -57,14 +57,13 @@ float ClampWeight(float weight, float high)
   return weight > 0.0f ? (weight < high ? weight : high) : 0.0f;
 }
 
-/// A triangle ready for scan conversion: window positions, 1/w and eye depth at its corners,
+/// A triangle ready for scan conversion: window positions and nearness keys at its corners,
 /// and the corners' barycentric coordinates in the input triangle (only when clipped; an
 /// unclipped triangle's corners are the identity and need no remapping).
 struct RasterTriangle
 {
   glm::dvec2 Window[3];
-  float InverseW[3];
-  float Depth[3];
+  float Key[3]; // nearness: 1/w (perspective) or -depth (parallel)
   glm::vec2 Corner[3];
   bool Clipped;
 };
@@ -174,6 +173,11 @@ bool Renderer::Render(
       f.Normals = &this->FallbackNormals;
     }
   }
+  if (mesh.Triangles.size() > kMaxTriangles)
+  {
+    return false;
+  }
+  this->PixelKey.resize(frame.GetNumberOfPixels());
   this->PixelTriangle.resize(frame.GetNumberOfPixels());
   this->PixelWeights.resize(frame.GetNumberOfPixels());
 
@@ -216,8 +220,7 @@ bool Renderer::Render(
     local.ShadingMs = Milliseconds(rasterized, shaded);
     local.TotalMs = Milliseconds(start, shaded);
     local.Terms = f.Model.Terms();
-    local.Kernel =
-      std::string("generic-") + ToString(settings.Mode) + "-" + ToString(settings.Interpolate);
+    local.Kernel = KernelName(f);
     *stats = std::move(local);
   }
   return true;
@@ -380,10 +383,24 @@ void Renderer::BinTriangles(const Frame& f, RenderStats& stats)
 namespace
 {
 
-// Scan-converts one triangle into the depth and visibility buffers of rows [rowBegin, rowEnd).
-void ScanIntoBuffers(const RasterTriangle& rt, std::uint32_t id, bool perspectiveWeights,
-  int rowBegin, int rowEnd, int width, float* depthBuffer, std::uint32_t* triangleBuffer,
-  glm::vec2* weightBuffer)
+// Scan-converts one triangle into the visibility buffers of rows [rowBegin, rowEnd): per pixel
+// the nearness key (1/w under perspective, -depth under parallel projection: linear in the
+// image, larger is nearer), the triangle and the two screen-space weights. The perspective
+// division waits for the shading pass, which does it once per visible pixel instead of once
+// per pixel tested. A clipped piece stores its final weights in the input triangle instead,
+// and says so with kClippedBit.
+struct RasterTarget
+{
+  int Width;
+  float* Key;
+  std::uint32_t* Triangle;
+  glm::vec2* Weights;
+  bool Perspective;        // key = 1/w
+  bool PerspectiveWeights; // attributes interpolated perspective-correctly
+};
+
+void ScanIntoBuffers(
+  const RasterTriangle& rt, std::uint32_t id, int rowBegin, int rowEnd, const RasterTarget& target)
 {
   const double area2 = SignedArea2(rt.Window);
   if (!(area2 != 0.0) || !std::isfinite(area2))
@@ -397,11 +414,12 @@ void ScanIntoBuffers(const RasterTriangle& rt, std::uint32_t id, bool perspectiv
   const double b1y = -(rt.Window[2].x - origin.x) * inverseArea2;
   const double b2x = -(rt.Window[1].y - origin.y) * inverseArea2;
   const double b2y = (rt.Window[1].x - origin.x) * inverseArea2;
-  const float q0 = rt.InverseW[0], q1 = rt.InverseW[1], q2 = rt.InverseW[2];
-  const float d0 = rt.Depth[0], d10 = rt.Depth[1] - d0, d20 = rt.Depth[2] - d0;
+  const float k0 = rt.Key[0], k10 = rt.Key[1] - rt.Key[0], k20 = rt.Key[2] - rt.Key[0];
+  const float q1 = rt.Key[1], q2 = rt.Key[2];
   const glm::vec2 c0 = rt.Corner[0], c10 = rt.Corner[1] - c0, c20 = rt.Corner[2] - c0;
+  const std::uint32_t stored = rt.Clipped ? (id | Renderer::kClippedBit) : id;
 
-  ScanTriangle(rt.Window, rowBegin, rowEnd, width,
+  ScanTriangle(rt.Window, rowBegin, rowEnd, target.Width,
     [&](int row, int columnBegin, int columnEnd)
     {
       const double dy = row + 0.5 - origin.y;
@@ -412,32 +430,31 @@ void ScanIntoBuffers(const RasterTriangle& rt, std::uint32_t id, bool perspectiv
       const float b2Start = static_cast<float>(b2x * dx + b2y * dy);
       const float b1Step = static_cast<float>(b1x);
       const float b2Step = static_cast<float>(b2x);
-      const std::size_t rowOffset = std::size_t(row) * width;
-      float* depthRow = depthBuffer + rowOffset;
-      std::uint32_t* triangleRow = triangleBuffer + rowOffset;
-      glm::vec2* weightRow = weightBuffer + rowOffset;
+      const std::size_t rowOffset = std::size_t(row) * target.Width;
+      float* keyRow = target.Key + rowOffset;
+      std::uint32_t* triangleRow = target.Triangle + rowOffset;
+      glm::vec2* weightRow = target.Weights + rowOffset;
       for (int column = columnBegin; column < columnEnd; ++column)
       {
         const float k = static_cast<float>(column - columnBegin);
         const float b1 = b1Start + k * b1Step;
         const float b2 = b2Start + k * b2Step;
-        // Perspective-correct weights: screen weights divided by w, renormalised by 1/w.
-        const float q = q0 + b1 * (q1 - q0) + b2 * (q2 - q0);
-        const float w1 = ClampWeight(b1 * q1 / q, 1.0f);
-        const float w2 = ClampWeight(b2 * q2 / q, 1.0f - w1);
-        const float depth = d0 + w1 * d10 + w2 * d20;
-        if (depth < depthRow[column])
+        const float key = k0 + b1 * k10 + b2 * k20;
+        if (key > keyRow[column]) // strictly nearer: on a tie the first cell drawn stays
         {
-          depthRow[column] = depth;
-          triangleRow[column] = id;
-          glm::vec2 weights(w1, w2);
-          if (!perspectiveWeights)
-          {
-            weights.x = ClampWeight(b1, 1.0f);
-            weights.y = ClampWeight(b2, 1.0f - weights.x);
-          }
+          keyRow[column] = key;
+          triangleRow[column] = stored;
+          glm::vec2 weights(b1, b2);
           if (rt.Clipped)
           {
+            // Rare: resolve the piece's weights now and map them into the input triangle.
+            if (target.Perspective && target.PerspectiveWeights)
+            {
+              weights.x = b1 * q1 / key;
+              weights.y = b2 * q2 / key;
+            }
+            weights.x = ClampWeight(weights.x, 1.0f);
+            weights.y = ClampWeight(weights.y, 1.0f - weights.x);
             weights = c0 + weights.x * c10 + weights.y * c20;
           }
           weightRow[column] = weights;
@@ -456,12 +473,18 @@ void Renderer::RasterizeBand(const Frame& f, int band)
   const int rowEnd = std::min(height, rowBegin + kBandHeight);
   const std::size_t pixelBegin = std::size_t(rowBegin) * width;
   const std::size_t pixelEnd = std::size_t(rowEnd) * width;
-  float* depth = f.Output->Depth.data();
-  std::fill(depth + pixelBegin, depth + pixelEnd, std::numeric_limits<float>::infinity());
-  std::fill(
-    this->PixelTriangle.begin() + pixelBegin, this->PixelTriangle.begin() + pixelEnd, kNoTriangle);
-  const bool perspectiveWeights = f.Settings->Interpolate == Interpolation::PerspectiveCorrect;
+  // Only the key is cleared: a pixel whose key stays -inf is background, whatever its stale
+  // triangle and weights say.
+  std::fill(this->PixelKey.begin() + pixelBegin, this->PixelKey.begin() + pixelEnd,
+    -std::numeric_limits<float>::infinity());
+  const bool perspective = !f.Input->View.Parallel;
+  const RasterTarget target{ width, this->PixelKey.data(), this->PixelTriangle.data(),
+    this->PixelWeights.data(), perspective,
+    f.Settings->Interpolate == Interpolation::PerspectiveCorrect };
   const TriangleMesh& mesh = *f.Input->Mesh;
+  // The nearness key of a clip-space vertex of eye depth d.
+  auto keyOf = [perspective](double w, double depth)
+  { return static_cast<float>(perspective ? 1.0 / w : -depth); };
 
   for (std::size_t chunk = 0; chunk < f.Chunks; ++chunk)
   {
@@ -475,12 +498,10 @@ void Renderer::RasterizeBand(const Frame& f, int band)
         for (int k = 0; k < 3; ++k)
         {
           rt.Window[k] = this->VertexWindow[tri[k]];
-          rt.InverseW[k] = static_cast<float>(1.0 / this->VertexClip[tri[k]].w);
-          rt.Depth[k] = this->VertexDepth[tri[k]];
+          rt.Key[k] = keyOf(this->VertexClip[tri[k]].w, this->VertexDepth[tri[k]]);
         }
         rt.Clipped = false;
-        ScanIntoBuffers(rt, t, perspectiveWeights, rowBegin, rowEnd, width, depth,
-          this->PixelTriangle.data(), this->PixelWeights.data());
+        ScanIntoBuffers(rt, t, rowBegin, rowEnd, target);
         continue;
       }
       // Clipped: the polygon is re-derived here exactly as when binning (same operations, same
@@ -494,12 +515,10 @@ void Renderer::RasterizeBand(const Frame& f, int band)
         for (int c = 0; c < 3; ++c)
         {
           rt.Window[c] = ToWindow(fan[c]->Clip, width, height);
-          rt.InverseW[c] = static_cast<float>(1.0 / fan[c]->Clip.w);
-          rt.Depth[c] = static_cast<float>(fan[c]->Depth);
+          rt.Key[c] = keyOf(fan[c]->Clip.w, fan[c]->Depth);
           rt.Corner[c] = glm::vec2(fan[c]->Barycentric);
         }
-        ScanIntoBuffers(rt, t, perspectiveWeights, rowBegin, rowEnd, width, depth,
-          this->PixelTriangle.data(), this->PixelWeights.data());
+        ScanIntoBuffers(rt, t, rowBegin, rowEnd, target);
       }
     }
   }
@@ -508,121 +527,316 @@ void Renderer::RasterizeBand(const Frame& f, int band)
 namespace
 {
 
-// What shading a pixel of one triangle needs, set up when the triangle changes along a row.
+// What shading a pixel of one triangle needs, set up once per triangle and band (a small
+// direct-mapped cache keeps it while spans of other triangles come between).
 struct TriangleSetup
 {
   std::uint32_t Id = Renderer::kNoTriangle;
+  float Q1 = 1.0f, Q2 = 1.0f;              // 1/w at corners 1 and 2: perspective weights
+  float D0 = 0.0f, D10 = 0.0f, D20 = 0.0f; // eye depth
   float Intensity = 0.0f;                  // flat
   float I0 = 0.0f, I10 = 0.0f, I20 = 0.0f; // Gouraud
   float IMin = 0.0f, IMax = 0.0f;
-  glm::vec3 N0{ 0.0f }, N10{ 0.0f }, N20{ 0.0f }; // Phong normals
+  glm::vec3 N0{ 0.0f }, N10{ 0.0f }, N20{ 0.0f }; // Phong normals, flipped when back-facing
   glm::vec3 P0{ 0.0f }, P10{ 0.0f }, P20{ 0.0f }; // Phong eye-relative positions
   glm::vec3 Facet{ 0.0f };                        // Phong fallback for a cancelled normal
-  float NormalSign = 1.0f; // -1 for a back-facing triangle under two-sided lighting
 };
+constexpr std::size_t kSetupCacheSize = 256;
 
 } // namespace
+
+// The per-pixel kernels. Everything a scene does not need is decided before the pixel loop:
+// the mode, the interpolation, the projection, and for Phong with one light its kind.
+struct Renderer::Kernels
+{
+  enum class Lighting
+  {
+    General,     // any lights, runtime flags
+    Directional, // one light without position
+    Positional,  // one light at a point, no attenuation
+    Attenuated   // one light at a point, attenuated
+  };
+
+  struct Context
+  {
+    const Renderer* Self;
+    const Frame* F;
+    const TriangleMesh* Mesh;
+    TriangleSetup* Cache;
+    float* Intensity;
+    float* Depth;
+    std::uint8_t* Mask;
+    float Background;
+    bool Clamp;
+  };
+
+  static void SetUp(const Context& c, std::uint32_t t, TriangleSetup& s)
+  {
+    const Renderer& r = *c.Self;
+    const Frame& f = *c.F;
+    const glm::u32vec3& tri = c.Mesh->Triangles[t];
+    s.Id = t;
+    s.Q1 = static_cast<float>(1.0 / r.VertexClip[tri[1]].w);
+    s.Q2 = static_cast<float>(1.0 / r.VertexClip[tri[2]].w);
+    s.D0 = r.VertexDepth[tri[0]];
+    s.D10 = r.VertexDepth[tri[1]] - s.D0;
+    s.D20 = r.VertexDepth[tri[2]] - s.D0;
+    // Two-sided lighting as VTK does it: a triangle facing away from the viewer (by its
+    // winding) is lit with its normals flipped. Decided per triangle, not per pixel, so
+    // interpolated normals near a silhouette are never flipped one pixel at a time.
+    const glm::vec3 centroid =
+      (r.VertexEyePosition[tri[0]] + r.VertexEyePosition[tri[1]] + r.VertexEyePosition[tri[2]]) /
+      3.0f;
+    s.Facet = f.WorldFacetNormal(tri);
+    const bool backFacing =
+      f.Settings->TwoSidedLighting && glm::dot(s.Facet, f.ViewVector(centroid)) < 0.0f;
+    const float sign = backFacing ? -1.0f : 1.0f;
+    s.Facet *= sign;
+    switch (f.Settings->Mode)
+    {
+      case ShadingMode::Flat:
+        s.Intensity = f.Shade(centroid, s.Facet);
+        break;
+      case ShadingMode::Gouraud:
+      {
+        // Front-facing corners were lit once per vertex; a back-facing triangle relights its
+        // corners with flipped normals.
+        float corner[3];
+        for (int k = 0; k < 3; ++k)
+        {
+          corner[k] = backFacing ? f.Shade(r.VertexEyePosition[tri[k]], -r.VertexNormal[tri[k]])
+                                 : r.VertexIntensity[tri[k]];
+        }
+        s.I0 = corner[0];
+        s.I10 = corner[1] - corner[0];
+        s.I20 = corner[2] - corner[0];
+        s.IMin = std::min({ corner[0], corner[1], corner[2] });
+        s.IMax = std::max({ corner[0], corner[1], corner[2] });
+        break;
+      }
+      case ShadingMode::Phong:
+        s.N0 = sign * r.VertexNormal[tri[0]];
+        s.N10 = sign * r.VertexNormal[tri[1]] - s.N0;
+        s.N20 = sign * r.VertexNormal[tri[2]] - s.N0;
+        s.P0 = r.VertexEyePosition[tri[0]];
+        s.P10 = r.VertexEyePosition[tri[1]] - s.P0;
+        s.P20 = r.VertexEyePosition[tri[2]] - s.P0;
+        break;
+    }
+  }
+
+  template <ShadingMode Mode, bool Perspective, bool PerspectiveWeights, bool ParallelView,
+    Lighting Light, bool Specular>
+  static std::size_t ShadeRows(const Context& c, std::size_t pixelBegin, std::size_t pixelEnd)
+  {
+    const Renderer& r = *c.Self;
+    const IlluminationModel& model = c.F->Model;
+    const glm::vec3 parallelView = c.F->ParallelViewVector;
+    std::size_t shaded = 0;
+    for (std::size_t pixel = pixelBegin; pixel < pixelEnd; ++pixel)
+    {
+      const float key = r.PixelKey[pixel];
+      if (key == -std::numeric_limits<float>::infinity())
+      {
+        // A run of background: filled in one go.
+        std::size_t end = pixel + 1;
+        while (end < pixelEnd && r.PixelKey[end] == -std::numeric_limits<float>::infinity())
+        {
+          ++end;
+        }
+        std::fill(c.Intensity + pixel, c.Intensity + end, c.Background);
+        std::fill(c.Depth + pixel, c.Depth + end, std::numeric_limits<float>::infinity());
+        std::fill(c.Mask + pixel, c.Mask + end, std::uint8_t(0));
+        pixel = end - 1;
+        continue;
+      }
+      const std::uint32_t stored = r.PixelTriangle[pixel];
+      const std::uint32_t t = stored & ~kClippedBit;
+      TriangleSetup& s = c.Cache[t % kSetupCacheSize];
+      if (s.Id != t)
+      {
+        SetUp(c, t, s);
+      }
+      glm::vec2 w = r.PixelWeights[pixel];
+      if (!(stored & kClippedBit))
+      {
+        if (Perspective && PerspectiveWeights)
+        {
+          // Perspective-correct: screen weights divided by w, renormalised by the pixel's
+          // 1/w, which is its key.
+          w.x = w.x * s.Q1 / key;
+          w.y = w.y * s.Q2 / key;
+        }
+        w.x = ClampWeight(w.x, 1.0f);
+        w.y = ClampWeight(w.y, 1.0f - w.x);
+      }
+      // Depth from perspective-correct weights whatever the attribute interpolation.
+      if (Perspective && !PerspectiveWeights && !(stored & kClippedBit))
+      {
+        const glm::vec2 b = r.PixelWeights[pixel];
+        const float w1 = ClampWeight(b.x * s.Q1 / key, 1.0f);
+        const float w2 = ClampWeight(b.y * s.Q2 / key, 1.0f - w1);
+        c.Depth[pixel] = s.D0 + w1 * s.D10 + w2 * s.D20;
+      }
+      else
+      {
+        c.Depth[pixel] = s.D0 + w.x * s.D10 + w.y * s.D20;
+      }
+      float value;
+      if (Mode == ShadingMode::Flat)
+      {
+        value = s.Intensity;
+      }
+      else if (Mode == ShadingMode::Gouraud)
+      {
+        // The lecture's I = I1 + a1 (I2 - I1) + a2 (I3 - I1); rounding may overshoot the
+        // corners by an ulp, so the result is held to their range.
+        value = s.I0 + w.x * s.I10 + w.y * s.I20;
+        value = std::min(std::max(value, s.IMin), s.IMax);
+      }
+      else
+      {
+        glm::vec3 n = s.N0 + w.x * s.N10 + w.y * s.N20;
+        const float length2 = glm::dot(n, n);
+        // Opposing vertex normals can cancel: fall back to the facet's own normal.
+        n = length2 > 1e-12f ? n / std::sqrt(length2) : s.Facet;
+        const glm::vec3 p = s.P0 + w.x * s.P10 + w.y * s.P20;
+        glm::vec3 v = parallelView;
+        if (!ParallelView)
+        {
+          const float length = glm::length(p);
+          v = length > 0.0f ? -p / length : parallelView;
+        }
+        switch (Light)
+        {
+          case Lighting::General:
+            value = model.Evaluate(p, n, v);
+            break;
+          case Lighting::Directional:
+            value = model.EvaluateOneLight<false, false, Specular>(p, n, v);
+            break;
+          case Lighting::Positional:
+            value = model.EvaluateOneLight<true, false, Specular>(p, n, v);
+            break;
+          case Lighting::Attenuated:
+            value = model.EvaluateOneLight<true, true, Specular>(p, n, v);
+            break;
+        }
+      }
+      if (c.Clamp)
+      {
+        value = std::min(std::max(value, 0.0f), 1.0f);
+      }
+      c.Intensity[pixel] = value;
+      c.Mask[pixel] = 1;
+      ++shaded;
+    }
+    return shaded;
+  }
+
+  using RowShader = std::size_t (*)(const Context&, std::size_t, std::size_t);
+
+  static void Append(std::string* name, const char* part)
+  {
+    if (name)
+    {
+      *name += part;
+    }
+  }
+
+  template <ShadingMode Mode, bool Perspective, bool PerspectiveWeights>
+  static RowShader ChooseLighting(const Frame& f, bool general, std::string* name)
+  {
+    const bool parallel = f.Input->View.Parallel;
+    const IlluminationModel& model = f.Model;
+    const auto& lights = model.GetLights();
+    const bool one = !general && lights.size() == 1 && !lights.front().spot;
+    const bool specular = model.UsesSpecular();
+    if (Mode != ShadingMode::Phong || !one)
+    {
+      Append(name, Mode == ShadingMode::Phong ? "-general" : "");
+      return parallel
+        ? &ShadeRows<Mode, Perspective, PerspectiveWeights, true, Lighting::General, true>
+        : &ShadeRows<Mode, Perspective, PerspectiveWeights, false, Lighting::General, true>;
+    }
+    const auto& light = lights.front();
+    const Lighting kind = !light.positional ? Lighting::Directional
+      : light.attenuated                    ? Lighting::Attenuated
+                                            : Lighting::Positional;
+    Append(name,
+      kind == Lighting::Directional    ? "-1light-directional"
+        : kind == Lighting::Positional ? "-1light-positional"
+                                       : "-1light-attenuated");
+    Append(name, specular ? "-specular" : "-diffuse");
+#define SCANSHADE_PICK(KIND)                                                                       \
+  if (kind == Lighting::KIND)                                                                      \
+  {                                                                                                \
+    if (parallel)                                                                                  \
+      return specular                                                                              \
+        ? &ShadeRows<Mode, Perspective, PerspectiveWeights, true, Lighting::KIND, true>            \
+        : &ShadeRows<Mode, Perspective, PerspectiveWeights, true, Lighting::KIND, false>;          \
+    return specular                                                                                \
+      ? &ShadeRows<Mode, Perspective, PerspectiveWeights, false, Lighting::KIND, true>             \
+      : &ShadeRows<Mode, Perspective, PerspectiveWeights, false, Lighting::KIND, false>;           \
+  }
+    SCANSHADE_PICK(Directional)
+    SCANSHADE_PICK(Positional)
+    SCANSHADE_PICK(Attenuated)
+#undef SCANSHADE_PICK
+    return nullptr;
+  }
+
+  template <ShadingMode Mode>
+  static RowShader ChooseInterpolation(const Frame& f, bool general, std::string* name)
+  {
+    const bool perspective = !f.Input->View.Parallel;
+    const bool perspectiveWeights = f.Settings->Interpolate == Interpolation::PerspectiveCorrect;
+    Append(name, perspective ? (perspectiveWeights ? "-perspective" : "-screen") : "-parallel");
+    if (!perspective)
+      return ChooseLighting<Mode, false, true>(f, general, name);
+    return perspectiveWeights ? ChooseLighting<Mode, true, true>(f, general, name)
+                              : ChooseLighting<Mode, true, false>(f, general, name);
+  }
+
+  /// The kernel for this frame and its name, e.g. "phong-perspective-1light-attenuated-specular".
+  static RowShader Choose(const Frame& f, bool general, std::string* name)
+  {
+    if (name)
+    {
+      *name = ToString(f.Settings->Mode);
+    }
+    switch (f.Settings->Mode)
+    {
+      case ShadingMode::Flat:
+        return ChooseInterpolation<ShadingMode::Flat>(f, general, name);
+      case ShadingMode::Gouraud:
+        return ChooseInterpolation<ShadingMode::Gouraud>(f, general, name);
+      default:
+        return ChooseInterpolation<ShadingMode::Phong>(f, general, name);
+    }
+  }
+};
+
+std::string Renderer::KernelName(const Frame& f)
+{
+  std::string name;
+  Kernels::Choose(f, f.Settings->GeneralKernel, &name);
+  return name;
+}
 
 std::size_t Renderer::ShadeBand(const Frame& f, int band)
 {
   const int width = f.Settings->Width;
   const int rowBegin = band * kBandHeight;
   const int rowEnd = std::min(f.Settings->Height, rowBegin + kBandHeight);
-  const std::size_t pixelBegin = std::size_t(rowBegin) * width;
-  const std::size_t pixelEnd = std::size_t(rowEnd) * width;
-  const TriangleMesh& mesh = *f.Input->Mesh;
-  const ShadingMode mode = f.Settings->Mode;
-  const bool clamp = f.Settings->ClampIntensity;
-  float* intensity = f.Output->Intensity.data();
-  std::uint8_t* mask = f.Output->Mask.data();
-  TriangleSetup setup;
-  std::size_t shaded = 0;
-
-  for (std::size_t pixel = pixelBegin; pixel < pixelEnd; ++pixel)
-  {
-    const std::uint32_t t = this->PixelTriangle[pixel];
-    if (t == kNoTriangle)
-    {
-      intensity[pixel] = f.Settings->Background;
-      mask[pixel] = 0;
-      continue;
-    }
-    const glm::u32vec3& tri = mesh.Triangles[t];
-    if (t != setup.Id)
-    {
-      setup.Id = t;
-      // Two-sided lighting as VTK does it: a triangle facing away from the viewer (by its
-      // winding) is lit with its normals flipped. Decided per triangle, not per pixel, so
-      // interpolated normals near a silhouette are never flipped one pixel at a time.
-      const glm::vec3 centroid =
-        (this->VertexEyePosition[tri[0]] + this->VertexEyePosition[tri[1]] +
-          this->VertexEyePosition[tri[2]]) /
-        3.0f;
-      setup.Facet = f.WorldFacetNormal(tri);
-      const bool backFacing =
-        f.Settings->TwoSidedLighting && glm::dot(setup.Facet, f.ViewVector(centroid)) < 0.0f;
-      setup.NormalSign = backFacing ? -1.0f : 1.0f;
-      setup.Facet *= setup.NormalSign;
-      if (mode == ShadingMode::Flat)
-      {
-        setup.Intensity = f.Shade(centroid, setup.Facet);
-      }
-      else if (mode == ShadingMode::Gouraud)
-      {
-        float corner[3];
-        for (int k = 0; k < 3; ++k)
-        {
-          corner[k] = backFacing
-            ? f.Shade(this->VertexEyePosition[tri[k]], -this->VertexNormal[tri[k]])
-            : this->VertexIntensity[tri[k]];
-        }
-        setup.I0 = corner[0];
-        setup.I10 = corner[1] - corner[0];
-        setup.I20 = corner[2] - corner[0];
-        setup.IMin = std::min({ corner[0], corner[1], corner[2] });
-        setup.IMax = std::max({ corner[0], corner[1], corner[2] });
-      }
-      else
-      {
-        setup.N0 = setup.NormalSign * this->VertexNormal[tri[0]];
-        setup.N10 = setup.NormalSign * this->VertexNormal[tri[1]] - setup.N0;
-        setup.N20 = setup.NormalSign * this->VertexNormal[tri[2]] - setup.N0;
-        setup.P0 = this->VertexEyePosition[tri[0]];
-        setup.P10 = this->VertexEyePosition[tri[1]] - setup.P0;
-        setup.P20 = this->VertexEyePosition[tri[2]] - setup.P0;
-      }
-    }
-    const glm::vec2 w = this->PixelWeights[pixel];
-    float value;
-    if (mode == ShadingMode::Flat)
-    {
-      value = setup.Intensity;
-    }
-    else if (mode == ShadingMode::Gouraud)
-    {
-      // The lecture's I = I1 + a1 (I2 - I1) + a2 (I3 - I1); rounding may overshoot the corners
-      // by an ulp, so the result is held to their range.
-      value = setup.I0 + w.x * setup.I10 + w.y * setup.I20;
-      value = std::min(std::max(value, setup.IMin), setup.IMax);
-    }
-    else
-    {
-      glm::vec3 n = setup.N0 + w.x * setup.N10 + w.y * setup.N20;
-      const float length2 = glm::dot(n, n);
-      // Opposing vertex normals can cancel: fall back to the facet's own normal.
-      n = length2 > 1e-12f ? n / std::sqrt(length2) : setup.Facet;
-      const glm::vec3 p = setup.P0 + w.x * setup.P10 + w.y * setup.P20;
-      value = f.Shade(p, n);
-    }
-    if (clamp)
-    {
-      value = std::min(std::max(value, 0.0f), 1.0f);
-    }
-    intensity[pixel] = value;
-    mask[pixel] = 1;
-    ++shaded;
-  }
-  return shaded;
+  // The cache lives with the thread: no allocation per band or frame once it exists.
+  thread_local std::vector<TriangleSetup> cache;
+  cache.assign(kSetupCacheSize, TriangleSetup());
+  const Kernels::Context context{ this, &f, f.Input->Mesh, cache.data(), f.Output->Intensity.data(),
+    f.Output->Depth.data(), f.Output->Mask.data(), f.Settings->Background,
+    f.Settings->ClampIntensity };
+  const Kernels::RowShader shader = Kernels::Choose(f, f.Settings->GeneralKernel, nullptr);
+  return shader(context, std::size_t(rowBegin) * width, std::size_t(rowEnd) * width);
 }
 
 } // namespace scanshade

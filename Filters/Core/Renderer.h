@@ -58,6 +58,9 @@ struct RenderSettings
   float Background = 0.0f;
   bool TwoSidedLighting = true; // VTK's default: back-facing triangles are lit from behind
   bool BackfaceCulling = false;
+  /// Tests only: shade with the general kernel instead of the one specialised for the scene
+  /// (the two give bit-identical images).
+  bool GeneralKernel = false;
 };
 
 struct Scene
@@ -102,13 +105,19 @@ public:
   /// Rows per band: the unit of work handed to a thread.
   static constexpr int kBandHeight = 16;
   static constexpr std::uint32_t kNoTriangle = 0xffffffffu;
+  /// Marks a visibility-buffer entry whose weights are already final (a clipped triangle).
+  static constexpr std::uint32_t kClippedBit = 0x80000000u;
+  /// Triangles per mesh: ids must leave kClippedBit free.
+  static constexpr std::size_t kMaxTriangles = kClippedBit - 1;
 
 private:
   struct Frame;
+  struct Kernels;
   void SetUpVertices(const Frame& f);
   void BinTriangles(const Frame& f, RenderStats& stats);
   void RasterizeBand(const Frame& f, int band);
   std::size_t ShadeBand(const Frame& f, int band);
+  static std::string KernelName(const Frame& f);
 
   ParallelFor For;
   int Threads = 1;
@@ -123,7 +132,9 @@ private:
   std::vector<float> VertexIntensity;       // Gouraud
   std::vector<glm::vec3> FallbackNormals;   // when the mesh has none
 
-  // Visibility buffer: the triangle that won each pixel and its interpolation weights.
+  // Visibility buffer: each pixel's nearness key (1/w, or -depth under parallel projection;
+  // -inf on background), the triangle that won it and its interpolation weights.
+  std::vector<float> PixelKey;
   std::vector<std::uint32_t> PixelTriangle;
   std::vector<glm::vec2> PixelWeights;
 

@@ -17,6 +17,9 @@ add_test(NAME Filters.ScanlineShade COMMAND TestScanlineShade)
 add_test(NAME Filters.ScanlinePolyDataMapper COMMAND TestScanlinePolyDataMapper)
 add_test(NAME Filters.ScanlinePolyDataMapperLiveWindow
   COMMAND ${SCANSHADE_XVFB_RUN} -a $<TARGET_FILE:TestScanlinePolyDataMapper> --live)
+# Two xvfb-run -a started at once can pick the same display and one fails: tests that open a
+# window take the lock "xvfb" in turn.
+set_tests_properties(Filters.ScanlinePolyDataMapperLiveWindow PROPERTIES RESOURCE_LOCK xvfb)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/CompositorTests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/NormalsTests.cmake)

@@ -28,4 +28,4 @@ else ()
   # No virtual X server available: rely on the ambient display.
   add_test(NAME Compositor.DepthComposite COMMAND TestScanlineDepthCompositor)
 endif ()
-set_tests_properties(Compositor.DepthComposite PROPERTIES TIMEOUT 120)
+set_tests_properties(Compositor.DepthComposite PROPERTIES TIMEOUT 120 RESOURCE_LOCK xvfb)

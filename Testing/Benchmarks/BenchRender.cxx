@@ -1,0 +1,240 @@
+// ScanShade against VTK's OpenGL mapper on Mesa llvmpipe, in one process: the same spheres,
+// window size, camera, light and material; milliseconds per frame (median of repeated frames
+// after a warm-up), their ratio, ScanShade's stages, and a least-squares fit of ScanShade's time
+// against triangles and shaded pixels. Run it under xvfb-run; Testing/Benchmarks/
+// run-render-benchmark.sh runs it with 1 and 2 threads (LP_NUM_THREADS is set to --threads
+// before the first OpenGL context, so llvmpipe gets as many threads as ScanShade).
+#include "vtkScanlinePolyDataMapper.h"
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkLight.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkSphereSource.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace
+{
+
+double Median(std::vector<double> v)
+{
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+double TimeMs(const std::function<void()>& f)
+{
+  const auto start = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+    .count();
+}
+
+struct Mode
+{
+  const char* Name;
+  int Interpolation;
+  double Specular;
+};
+
+struct Row
+{
+  double Triangles, Pixels, Milliseconds;
+};
+
+// Solves the 3x3 normal equations of t = c0 + c1 * triangles + c2 * pixels; returns R^2.
+double Fit(const std::vector<Row>& rows, double c[3])
+{
+  double a[3][4] = {};
+  for (const Row& r : rows)
+  {
+    const double x[3] = { 1.0, r.Triangles, r.Pixels };
+    for (int i = 0; i < 3; ++i)
+    {
+      for (int j = 0; j < 3; ++j)
+        a[i][j] += x[i] * x[j];
+      a[i][3] += x[i] * r.Milliseconds;
+    }
+  }
+  for (int i = 0; i < 3; ++i) // Gauss-Jordan with partial pivoting
+  {
+    int pivot = i;
+    for (int k = i + 1; k < 3; ++k)
+      if (std::abs(a[k][i]) > std::abs(a[pivot][i]))
+        pivot = k;
+    std::swap(a[i], a[pivot]);
+    for (int k = 0; k < 3; ++k)
+    {
+      if (k == i)
+        continue;
+      const double factor = a[k][i] / a[i][i];
+      for (int j = i; j < 4; ++j)
+        a[k][j] -= factor * a[i][j];
+    }
+  }
+  for (int i = 0; i < 3; ++i)
+    c[i] = a[i][3] / a[i][i];
+  double mean = 0.0, total = 0.0, residual = 0.0;
+  for (const Row& r : rows)
+    mean += r.Milliseconds / rows.size();
+  for (const Row& r : rows)
+  {
+    const double predicted = c[0] + c[1] * r.Triangles + c[2] * r.Pixels;
+    total += (r.Milliseconds - mean) * (r.Milliseconds - mean);
+    residual += (r.Milliseconds - predicted) * (r.Milliseconds - predicted);
+  }
+  return total > 0.0 ? 1.0 - residual / total : 1.0;
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  int threads = 2, frames = 20;
+  bool quick = false;
+  for (int i = 1; i < argc; ++i)
+  {
+    if (!std::strcmp(argv[i], "--threads") && i + 1 < argc)
+      threads = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--frames") && i + 1 < argc)
+      frames = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--quick"))
+      quick = true;
+  }
+  // llvmpipe reads LP_NUM_THREADS when the first context is made: set it first.
+  setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 1);
+
+  const std::vector<int> resolutions =
+    quick ? std::vector<int>{ 200 } : std::vector<int>{ 200, 810 };
+  const std::vector<std::array<int, 2>> sizes = { { 1920, 1080 }, { 512, 512 } };
+  const std::vector<Mode> modes = { { "flat", VTK_FLAT, 0.3 }, { "gouraud", VTK_GOURAUD, 0.3 },
+    { "phong", VTK_PHONG, 0.3 }, { "phong ks=0", VTK_PHONG, 0.0 } };
+
+  std::printf(
+    "BenchRender: %d threads (ScanShade vtkSMPTools STDThread, llvmpipe LP_NUM_THREADS=%d), "
+    "median of %d frames after 3 warm-up frames, MSAA off\n",
+    threads, threads, frames);
+  std::printf("%-9s %-10s %-11s %9s %9s | %10s %10s %7s | %6s %6s %6s %6s  %s\n", "triangles",
+    "size", "mode", "pixels", "", "ScanShade", "VTK+llvm", "ratio", "setup", "bin", "raster",
+    "shade", "kernel");
+  std::vector<Row> phongRows;
+  for (int resolution : resolutions)
+  {
+    vtkNew<vtkSphereSource> sphere;
+    sphere->SetThetaResolution(resolution);
+    sphere->SetPhiResolution(resolution);
+    sphere->Update();
+    const double triangles = sphere->GetOutput()->GetNumberOfPolys();
+    for (const auto& size : sizes)
+    {
+      for (const Mode& mode : modes)
+      {
+        auto setUp = [&](vtkRenderer* renderer, vtkActor* actor)
+        {
+          vtkProperty* property = actor->GetProperty();
+          property->SetInterpolation(mode.Interpolation);
+          property->SetAmbient(0.1);
+          property->SetDiffuse(0.7);
+          property->SetSpecular(mode.Specular);
+          property->SetSpecularPower(30.0);
+          renderer->SetAmbient(1.0, 1.0, 1.0);
+          vtkCamera* camera = renderer->GetActiveCamera();
+          camera->SetPosition(0.0, 0.0, 3.3);
+          camera->SetFocalPoint(0.0, 0.0, 0.0);
+          camera->SetViewAngle(30.0);
+          camera->SetClippingRange(1.0, 10.0);
+          vtkNew<vtkLight> light;
+          light->SetLightTypeToSceneLight();
+          light->PositionalOn();
+          light->SetConeAngle(180.0);
+          light->SetPosition(4.0, 4.0, 8.0);
+          renderer->AddLight(light);
+        };
+
+        // ScanShade: the mapper's CPU render into a vtkImageData, no window.
+        vtkNew<vtkScanlinePolyDataMapper> scanline;
+        scanline->SetInputData(sphere->GetOutput());
+        scanline->SetImageSize(size[0], size[1]);
+        scanline->SetNumberOfThreads(threads);
+        vtkNew<vtkActor> scanlineActor;
+        scanlineActor->SetMapper(scanline);
+        vtkNew<vtkRenderer> scanlineRenderer;
+        scanlineRenderer->AddActor(scanlineActor);
+        setUp(scanlineRenderer, scanlineActor);
+        std::vector<double> ms;
+        std::array<std::vector<double>, 4> stages;
+        for (int f = 0; f < frames + 3; ++f)
+        {
+          const double t =
+            TimeMs([&]() { scanline->RenderImage(scanlineRenderer, scanlineActor); });
+          if (f < 3)
+            continue;
+          ms.push_back(t);
+          double s[4];
+          scanline->GetLastStageMilliseconds(s);
+          for (int k = 0; k < 4; ++k)
+            stages[k].push_back(s[k]);
+        }
+
+        // VTK's OpenGL mapper on llvmpipe, same window size.
+        vtkNew<vtkPolyDataMapper> opengl;
+        opengl->SetInputData(sphere->GetOutput());
+        vtkNew<vtkActor> openglActor;
+        openglActor->SetMapper(opengl);
+        vtkNew<vtkRenderer> openglRenderer;
+        openglRenderer->AddActor(openglActor);
+        setUp(openglRenderer, openglActor);
+        vtkNew<vtkRenderWindow> window;
+        window->SetSize(size[0], size[1]);
+        window->SetMultiSamples(0);
+        window->AddRenderer(openglRenderer);
+        std::vector<double> glMs;
+        for (int f = 0; f < frames + 3; ++f)
+        {
+          const double t = TimeMs(
+            [&]()
+            {
+              window->Render();
+              window->WaitForCompletion();
+            });
+          if (f >= 3)
+            glMs.push_back(t);
+        }
+        const double ours = Median(ms), theirs = Median(glMs);
+        const double pixels = double(scanline->GetLastNumberOfShadedPixels());
+        std::printf("%-9.0f %4dx%-5d %-11s %9.0f %9s | %8.2f ms %7.2f ms %6.1fx | %6.2f %6.2f "
+                    "%6.2f %6.2f  %s\n",
+          triangles, size[0], size[1], mode.Name, pixels, "", ours, theirs, theirs / ours,
+          Median(stages[0]), Median(stages[1]), Median(stages[2]), Median(stages[3]),
+          scanline->GetLastKernel().c_str());
+        std::fflush(stdout);
+        if (mode.Interpolation == VTK_PHONG && mode.Specular > 0.0)
+          phongRows.push_back({ triangles, pixels, ours });
+      }
+    }
+  }
+  if (phongRows.size() >= 3)
+  {
+    double c[3];
+    const double r2 = Fit(phongRows, c);
+    std::printf("fit (phong, %d threads): ms = %.3f + %.3f per 1M triangles + %.3f per 1M shaded "
+                "pixels, R^2 = %.4f over %zu scenes\n",
+      threads, c[0], c[1] * 1e6, c[2] * 1e6, r2, phongRows.size());
+  }
+  return 0;
+}

@@ -1,0 +1,156 @@
+// Every specialised kernel (one light of each kind, with and without specular, perspective,
+// screen-space and parallel views) gives the same image as the general kernel with the same
+// coefficients, bit for bit; and the scene's features choose the kernel that leaves out what
+// it does not need.
+#include "CoreTest.h"
+#include "Renderer.h"
+
+#include <glm/ext/matrix_clip_space.hpp>
+#include <glm/ext/matrix_transform.hpp>
+#include <glm/geometric.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <iostream>
+
+using namespace scanshade;
+
+namespace
+{
+
+TriangleMesh Sphere(int stacks, int slices)
+{
+  TriangleMesh mesh;
+  for (int i = 0; i <= stacks; ++i)
+  {
+    for (int j = 0; j <= slices; ++j)
+    {
+      const double theta = M_PI * i / stacks, phi = 2.0 * M_PI * j / slices;
+      const glm::dvec3 p(
+        std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
+      mesh.Points.push_back(0.5 * p);
+      mesh.Normals.emplace_back(p);
+    }
+  }
+  for (int i = 0; i < stacks; ++i)
+  {
+    for (int j = 0; j < slices; ++j)
+    {
+      const auto a = std::uint32_t(i * (slices + 1) + j), b = a + slices + 1;
+      mesh.Triangles.emplace_back(a, b, b + 1);
+      mesh.Triangles.emplace_back(a, b + 1, a + 1);
+    }
+  }
+  return mesh;
+}
+
+bool SameBits(const FrameBuffer& a, const FrameBuffer& b)
+{
+  return a.Intensity.size() == b.Intensity.size() &&
+    std::memcmp(a.Intensity.data(), b.Intensity.data(), a.Intensity.size() * sizeof(float)) == 0 &&
+    std::memcmp(a.Depth.data(), b.Depth.data(), a.Depth.size() * sizeof(float)) == 0 &&
+    a.Mask == b.Mask;
+}
+
+} // namespace
+
+int main()
+{
+  const TriangleMesh sphere = Sphere(24, 36);
+  Renderer renderer;
+  int compared = 0;
+  for (bool parallel : { false, true })
+  {
+    for (Interpolation interpolation :
+      { Interpolation::PerspectiveCorrect, Interpolation::ScreenSpace })
+    {
+      for (int lightKind = 0; lightKind < 4; ++lightKind) // directional, point, attenuated, spot
+      {
+        for (double ks : { 0.0, 0.4 })
+        {
+          for (ShadingMode mode : { ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong })
+          {
+            Scene scene;
+            scene.Mesh = &sphere;
+            const glm::dvec3 eye(0.4, -0.3, 2.5);
+            const glm::dmat4 view = glm::lookAt(eye, glm::dvec3(0.0), glm::dvec3(0, 1, 0));
+            scene.View.WorldToClip =
+              (parallel ? glm::ortho(-0.8, 0.8, -0.6, 0.6, 0.5, 6.0)
+                        : glm::perspective(glm::radians(35.0), 4.0 / 3.0, 0.5, 6.0)) *
+              view;
+            scene.View.Position = eye;
+            scene.View.ViewDirection = glm::normalize(-eye);
+            scene.View.Parallel = parallel;
+            Light light;
+            light.positional = lightKind > 0;
+            light.position = glm::dvec3(1.5, 2.0, 2.5);
+            light.direction = glm::dvec3(-1.0, -1.0, -2.0);
+            if (lightKind == 2)
+              light.attenuation = Attenuation::Lecture(0.5);
+            if (lightKind == 3)
+            {
+              light.coneAngleDegrees = 40.0;
+              light.direction = -light.position;
+            }
+            scene.Lights = { light };
+            scene.Surface.ambient = 0.1;
+            scene.Surface.diffuse = 0.7;
+            scene.Surface.specular = ks;
+            scene.Surface.shininess = 25.0;
+            RenderSettings settings;
+            settings.Width = 120;
+            settings.Height = 90;
+            settings.Mode = mode;
+            settings.Interpolate = interpolation;
+            FrameBuffer specialised, general;
+            RenderStats chosen, fallback;
+            renderer.Render(scene, settings, specialised, &chosen);
+            settings.GeneralKernel = true;
+            renderer.Render(scene, settings, general, &fallback);
+            CHECK(SameBits(specialised, general));
+            ++compared;
+            // What the kernel names must say the scene left out.
+            const std::string& name = chosen.Kernel;
+            if (mode == ShadingMode::Phong && lightKind < 3)
+            {
+              CHECK(name.find("-1light-") != std::string::npos);
+              CHECK(name.find(ks > 0.0 ? "-specular" : "-diffuse") != std::string::npos);
+              CHECK(name.find(lightKind == 0 ? "directional"
+                        : lightKind == 1     ? "positional"
+                                             : "attenuated") != std::string::npos);
+            }
+            if (mode == ShadingMode::Phong && lightKind == 3)
+              CHECK(name.find("-general") != std::string::npos); // spot lights: the general kernel
+            CHECK(name.find(parallel ? "-parallel"
+                      : interpolation == Interpolation::ScreenSpace
+                      ? "-screen"
+                      : "-perspective") != std::string::npos);
+            CHECK(fallback.Kernel.find("-1light-") == std::string::npos);
+          }
+        }
+      }
+    }
+  }
+  // Two lights: the general kernel, and the terms the scene uses.
+  {
+    Scene scene;
+    scene.Mesh = &sphere;
+    scene.View.WorldToClip = glm::perspective(glm::radians(35.0), 1.0, 0.5, 6.0) *
+      glm::lookAt(glm::dvec3(0, 0, 2.5), glm::dvec3(0.0), glm::dvec3(0, 1, 0));
+    scene.View.Position = glm::dvec3(0, 0, 2.5);
+    Light a, b;
+    b.positional = true;
+    b.position = glm::dvec3(1, 1, 1);
+    scene.Lights = { a, b };
+    scene.Surface.specular = 0.0;
+    RenderSettings settings;
+    settings.Width = settings.Height = 32;
+    FrameBuffer frame;
+    RenderStats stats;
+    renderer.Render(scene, settings, frame, &stats);
+    CHECK(stats.Kernel == "phong-perspective-general");
+    CHECK(stats.Terms == (std::vector<std::string>{ "diffuse" }));
+  }
+  std::cout << compared << " scenes compared, specialised against general kernel\n";
+  return coretest::Finish();
+}
