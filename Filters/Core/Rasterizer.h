@@ -21,15 +21,23 @@ namespace scanshade
 {
 
 /// Index of the first pixel whose centre (index + 0.5) is >= coordinate, clamped to
-/// [lowest, highest] so that off-screen and huge coordinates never overflow an integer.
+/// [lowest, highest] (lowest >= 0) so that off-screen and huge coordinates never overflow an
+/// integer. This is ceil(coordinate - 0.5) without a call to ceil, which baseline x86-64 (no
+/// SSE4.1 rounding instruction) makes a library call; inside the clamp range truncation is
+/// floor, and the result is the same integer.
 inline int FirstCentreAtOrAfter(double coordinate, int lowest, int highest)
 {
-  const double index = std::ceil(coordinate - 0.5);
-  if (!(index > lowest)) // also catches NaN
+  const double v = coordinate - 0.5;
+  if (!(v > lowest)) // also catches NaN
   {
     return lowest;
   }
-  return index < highest ? static_cast<int>(index) : highest;
+  if (!(v < highest))
+  {
+    return highest;
+  }
+  const int truncated = static_cast<int>(v);
+  return truncated < v ? truncated + 1 : truncated;
 }
 
 namespace detail

@@ -241,6 +241,7 @@ void Renderer::SetUpVertices(const Frame& f)
   this->VertexIntensity.resize(gouraud ? count : 0);
   const int width = f.Settings->Width;
   const int height = f.Settings->Height;
+  const bool identityModel = f.Input->ModelMatrix == glm::dmat4(1.0); // the common case
 
   this->For(count,
     [&](std::size_t begin, std::size_t end)
@@ -250,7 +251,9 @@ void Renderer::SetUpVertices(const Frame& f)
         const glm::dvec4 point(mesh.Points[i], 1.0);
         const glm::dvec4 clip = f.ModelToClip * point;
         // Lighting happens relative to the eye, in double until the difference is small.
-        const glm::dvec3 eyeRelative = glm::dvec3(f.Input->ModelMatrix * point) - camera.Position;
+        const glm::dvec3 world =
+          identityModel ? mesh.Points[i] : glm::dvec3(f.Input->ModelMatrix * point);
+        const glm::dvec3 eyeRelative = world - camera.Position;
         this->VertexClip[i] = clip;
         this->VertexOutcode[i] = static_cast<unsigned char>(DepthOutcode(clip));
         this->VertexWindow[i] = ToWindow(clip, width, height);
@@ -258,7 +261,8 @@ void Renderer::SetUpVertices(const Frame& f)
         this->VertexEyePosition[i] = glm::vec3(eyeRelative);
         if (f.Normals)
         {
-          this->VertexNormal[i] = SafeNormalize(f.NormalMatrix * glm::dvec3((*f.Normals)[i]));
+          const glm::dvec3 normal((*f.Normals)[i]);
+          this->VertexNormal[i] = SafeNormalize(identityModel ? normal : f.NormalMatrix * normal);
         }
         if (gouraud)
         {
