@@ -86,6 +86,40 @@ void WriteImage(vtkImageData* frame, const std::string& path)
   }
 }
 
+vtkSmartPointer<vtkImageData> ReadImage(const std::string& path)
+{
+  if (!std::ifstream(path).good())
+  {
+    throw RunError("cannot open '" + path + "'");
+  }
+  vtkSmartPointer<vtkImageData> image;
+  if (HasExtension(path, ".png"))
+  {
+    vtkNew<vtkPNGReader> reader;
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    if (reader->GetErrorCode() != 0)
+      throw RunError("cannot read '" + path + "' as PNG");
+    image = reader->GetOutput();
+  }
+  else if (HasExtension(path, ".vti"))
+  {
+    vtkNew<vtkXMLImageDataReader> reader;
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    if (reader->GetErrorCode() != 0)
+      throw RunError("cannot read '" + path + "' as VTI");
+    image = reader->GetOutput();
+  }
+  else
+  {
+    throw UsageError("images must end in .png or .vti: '" + path + "'");
+  }
+  if (!image->GetPointData()->GetScalars())
+    throw RunError("'" + path + "' holds no scalars");
+  return image;
+}
+
 vtkSmartPointer<vtkImageData> ReadGrey8(const std::string& path)
 {
   if (!std::ifstream(path).good())

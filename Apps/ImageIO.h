@@ -22,6 +22,9 @@ void WriteImage(vtkImageData* frame, const std::string& path);
 /// Intensity as an 8-bit single-component image, as WriteImage puts it in a PNG.
 vtkSmartPointer<vtkImageData> ToGrey8(vtkImageData* frame);
 
+/// Reads a .png or .vti image as it is (for bump maps). Throws RunError.
+vtkSmartPointer<vtkImageData> ReadImage(const std::string& path);
+
 /// Reads a .png, or a .vti holding an Intensity array (converted with ToGrey8). Throws RunError.
 vtkSmartPointer<vtkImageData> ReadGrey8(const std::string& path);
 

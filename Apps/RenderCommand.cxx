@@ -23,6 +23,7 @@
 #include <vtkSTLReader.h>
 #include <vtkSmartPointer.h>
 #include <vtkSphereSource.h>
+#include <vtkTexturedSphereSource.h>
 #include <vtkXMLPolyDataReader.h>
 
 #include <algorithm>
@@ -68,6 +69,10 @@ struct RenderOptions
   std::string Normals = "input";
   double FeatureAngle = 30.0;
   std::string RegionArray;
+  std::string BumpMap;
+  double BumpScale = 1.0;
+  std::string BumpArray;
+  bool BumpPerPixel = true;
   double Background = 0.0;
   bool Clamp = true;
   int Threads = 0;
@@ -160,6 +165,14 @@ RenderOptions ParseRenderOptions(int argc, char** argv, int first, bool needOutp
     }
     else if (option == "--region-array")
       o.RegionArray = args.Value(option);
+    else if (option == "--bump-map")
+      o.BumpMap = args.Value(option);
+    else if (option == "--bump-scale")
+      o.BumpScale = ParseNumber(args.Value(option), option);
+    else if (option == "--bump-array")
+      o.BumpArray = args.Value(option);
+    else if (option == "--bump-per-vertex")
+      o.BumpPerPixel = false;
     else if (option == "--background")
       o.Background = ParseNumber(args.Value(option), option);
     else if (option == "--no-clamp")
@@ -182,6 +195,10 @@ RenderOptions ParseRenderOptions(int argc, char** argv, int first, bool needOutp
     if (value < 0.0)
       throw UsageError(std::string(name) + " must not be negative");
   }
+  if (!o.BumpMap.empty() && !o.BumpArray.empty())
+    throw UsageError("give --bump-map or --bump-array, not both");
+  if (!o.BumpMap.empty() && !HasExtension(o.BumpMap, ".png") && !HasExtension(o.BumpMap, ".vti"))
+    throw UsageError("--bump-map must be a .png or .vti image: '" + o.BumpMap + "'");
   if (!o.Input.empty() && sourceGiven)
     throw UsageError("give --input or --source, not both");
   if (needOutput && o.Output.empty())
@@ -224,10 +241,21 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
   return mesh;
 }
 
-vtkSmartPointer<vtkPolyData> BuiltInSource(const std::string& source, int resolution)
+vtkSmartPointer<vtkPolyData> BuiltInSource(const std::string& source, int resolution, bool textured)
 {
   vtkSmartPointer<vtkPolyData> mesh;
-  if (source == "sphere")
+  if (source == "sphere" && textured)
+  {
+    // For a bump map: VTK's textured sphere (same radius, (u,v) = longitude, latitude, a seam
+    // of duplicated points at u = 0 and 1). vtkSphereSource has no texture coordinates.
+    vtkNew<vtkTexturedSphereSource> sphere;
+    sphere->SetRadius(0.5);
+    sphere->SetThetaResolution(resolution);
+    sphere->SetPhiResolution(resolution);
+    sphere->Update();
+    mesh = sphere->GetOutput();
+  }
+  else if (source == "sphere")
   {
     vtkNew<vtkSphereSource> sphere; // VTK's defaults: centre 0, radius 0.5, analytic normals
     sphere->SetThetaResolution(resolution);
@@ -311,6 +339,11 @@ void Configure(vtkScanlineShade* shade, const RenderOptions& o)
                                                   : vtkScanlineShade::NORMALS_INPUT);
   shade->SetFeatureAngle(o.FeatureAngle);
   shade->SetRegionArrayName(o.RegionArray.empty() ? nullptr : o.RegionArray.c_str());
+  if (!o.BumpMap.empty())
+    shade->SetBumpMapData(ReadImage(o.BumpMap));
+  shade->SetBumpScale(o.BumpScale);
+  shade->SetBumpPerPixel(o.BumpPerPixel);
+  shade->SetBumpArrayName(o.BumpArray.empty() ? nullptr : o.BumpArray.c_str());
   shade->SetBackground(o.Background);
   shade->SetClampIntensity(o.Clamp);
   shade->SetNumberOfThreads(o.Threads);
@@ -353,7 +386,7 @@ struct RenderResult
 vtkSmartPointer<vtkPolyData> LoadMesh(const RenderOptions& o)
 {
   vtkSmartPointer<vtkPolyData> mesh =
-    o.Input.empty() ? BuiltInSource(o.Source, o.Resolution) : ReadMesh(o.Input);
+    o.Input.empty() ? BuiltInSource(o.Source, o.Resolution, !o.BumpMap.empty()) : ReadMesh(o.Input);
   if (!mesh || mesh->GetNumberOfPolys() + mesh->GetNumberOfStrips() == 0)
     throw RunError("the mesh has no polygons or strips to render");
   return mesh;
@@ -433,6 +466,13 @@ Shading
                                        input's, or averaged where it has none)
   --feature-angle DEG       averaged normals: edges sharper than DEG separate surfaces (default 30)
   --region-array NAME       averaged normals: an integer cell array of surface labels
+Bump mapping (Blinn)
+  --bump-map FILE.(png|vti) a height image through the texture coordinates: per pixel in phong
+                            mode, per facet in flat, per vertex in gouraud (--source sphere
+                            then is VTK's textured sphere); heights are the image's values
+  --bump-scale S            heights times S (default 1; an 8-bit PNG holds 0..255)
+  --bump-per-vertex         apply --bump-map per vertex in every mode (vtkBumpNormals)
+  --bump-array NAME         a point-data height array, applied per vertex
 Lights (with none, a headlight)
   --light x,y,z[,I]              positional light at x,y,z of intensity I (default 1)
   --directional-light dx,dy,dz[,I]  a light travelling along dx,dy,dz

@@ -1,6 +1,7 @@
 # The ScanShade::Filters VTK module. Core/ (VTK-free) is linked in privately.
 set(classes
   vtkBoundaryAwareNormals
+  vtkBumpNormals
   vtkScanlineDepthCompositor
   vtkScanlinePolyDataMapper
   vtkScanlineShade)

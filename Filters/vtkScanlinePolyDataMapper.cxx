@@ -34,7 +34,22 @@ vtkScanlinePolyDataMapper::vtkScanlinePolyDataMapper()
 vtkScanlinePolyDataMapper::~vtkScanlinePolyDataMapper()
 {
   this->SetRegionArrayName(nullptr);
+  this->SetBumpArrayName(nullptr);
   this->Image->Delete();
+}
+
+void vtkScanlinePolyDataMapper::SetBumpMap(vtkImageData* heights)
+{
+  if (this->BumpMap != heights)
+  {
+    this->BumpMap = heights;
+    this->Modified();
+  }
+}
+
+vtkImageData* vtkScanlinePolyDataMapper::GetBumpMap()
+{
+  return this->BumpMap;
 }
 
 int vtkScanlinePolyDataMapper::FillInputPortInformation(int, vtkInformation* info)
@@ -116,6 +131,11 @@ bool vtkScanlinePolyDataMapper::Render(vtkRenderer* renderer, vtkActor* actor, c
   request.FeatureAngle = this->FeatureAngle;
   request.Splitting = this->Splitting;
   request.RegionArray = this->RegionArrayName ? this->RegionArrayName : "";
+  request.BumpImage = this->BumpMap;
+  request.BumpImageTime = this->BumpMap ? this->BumpMap->GetMTime() : 0;
+  request.BumpPerPixel = interpolation != VTK_GOURAUD;
+  request.BumpArray = this->BumpArrayName ? this->BumpArrayName : "";
+  request.BumpScale = this->BumpScale;
   if (!this->Bridge->UpdateMesh(this->GetInputDataObject(0, 0), request, error))
   {
     vtkErrorMacro(<< error);
@@ -135,6 +155,8 @@ bool vtkScanlinePolyDataMapper::Render(vtkRenderer* renderer, vtkActor* actor, c
     return false;
   }
   scene.Surface = scanshade::ConvertProperty(property, renderer->GetAmbient());
+  scene.Bump = this->Bridge->GetHeightMap();
+  scene.BumpScale = static_cast<float>(this->BumpScale);
   vtkMatrix4x4* matrix = actor->GetMatrix();
   for (int row = 0; row < 4; ++row)
   {
@@ -229,4 +251,8 @@ void vtkScanlinePolyDataMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ClampIntensity: " << this->ClampIntensity << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "DrawInWindow: " << this->DrawInWindow << "\n";
+  os << indent << "BumpMap: " << (this->BumpMap ? "set" : "(none)") << "\n";
+  os << indent << "BumpScale: " << this->BumpScale << "\n";
+  os << indent << "BumpArrayName: " << (this->BumpArrayName ? this->BumpArrayName : "(none)")
+     << "\n";
 }

@@ -87,6 +87,18 @@ public:
   ///@}
 
   ///@{
+  /// Bump mapping as in vtkScanlineShade: a height image (per pixel in Phong, per facet in
+  /// flat, per vertex in Gouraud shading) or a point-data height array (per vertex), and the
+  /// scale (default 1).
+  void SetBumpMap(vtkImageData* heights);
+  vtkImageData* GetBumpMap();
+  vtkSetMacro(BumpScale, double);
+  vtkGetMacro(BumpScale, double);
+  vtkSetStringMacro(BumpArrayName);
+  vtkGetStringMacro(BumpArrayName);
+  ///@}
+
+  ///@{
   /// Draw the image into a live window in RenderPiece (default on). Off: RenderPiece only
   /// renders the image, which GetOutputImage() returns.
   vtkSetMacro(DrawInWindow, bool);
@@ -121,6 +133,8 @@ protected:
   bool ClampIntensity = true;
   int NumberOfThreads = 0;
   bool DrawInWindow = true;
+  double BumpScale = 1.0;
+  char* BumpArrayName = nullptr;
 
 private:
   vtkScanlinePolyDataMapper(const vtkScanlinePolyDataMapper&) = delete;
@@ -131,6 +145,7 @@ private:
   std::unique_ptr<scanshade::RenderBridge> Bridge;
   vtkImageData* Image;
   vtkSmartPointer<vtkScanlineDepthCompositor> Compositor;
+  vtkSmartPointer<vtkImageData> BumpMap;
 };
 
 #endif

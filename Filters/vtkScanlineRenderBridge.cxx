@@ -1,6 +1,7 @@
 #include "vtkScanlineRenderBridge.h"
 
 #include "vtkBoundaryAwareNormals.h"
+#include "vtkBumpNormals.h"
 
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
@@ -229,8 +230,23 @@ public:
         return false;
       }
     }
+    const bool perVertexBump =
+      !this->Request.BumpArray.empty() || (this->Request.BumpImage && !this->Request.BumpPerPixel);
+    if (this->Request.NeedsNormals && perVertexBump && source->GetNumberOfPoints() > 0)
+    {
+      source = this->BumpNormals(source);
+      if (!source)
+      {
+        return false;
+      }
+    }
     TriangleMesh leaf;
     if (!this->ExtractPoints(source, leaf) || !this->ExtractTriangles(source, leaf))
+    {
+      return false;
+    }
+    if (this->Request.BumpImage && this->Request.BumpPerPixel &&
+      !this->ExtractTexCoords(source, leaf))
     {
       return false;
     }
@@ -246,6 +262,8 @@ public:
     }
     this->Mesh.Points.insert(this->Mesh.Points.end(), leaf.Points.begin(), leaf.Points.end());
     this->Mesh.Normals.insert(this->Mesh.Normals.end(), leaf.Normals.begin(), leaf.Normals.end());
+    this->Mesh.TexCoords.insert(
+      this->Mesh.TexCoords.end(), leaf.TexCoords.begin(), leaf.TexCoords.end());
     const glm::u32vec3 shift(static_cast<std::uint32_t>(offset));
     for (const glm::u32vec3& t : leaf.Triangles)
     {
@@ -257,34 +275,70 @@ public:
 private:
   vtkSmartPointer<vtkPolyData> AverageNormals(vtkPolyData* input)
   {
-    this->Normals->SetInputData(input);
     this->Normals->SetFeatureAngle(this->Request.FeatureAngle);
     this->Normals->SetSplitting(this->Request.Splitting);
     this->Normals->SetRegionArrayName(
       this->Request.RegionArray.empty() ? nullptr : this->Request.RegionArray.c_str());
-    std::string normalsError;
+    return this->Run(this->Normals, input);
+  }
+
+  vtkSmartPointer<vtkPolyData> BumpNormals(vtkPolyData* input)
+  {
+    this->Bump->SetHeightArrayName(
+      this->Request.BumpArray.empty() ? nullptr : this->Request.BumpArray.c_str());
+    this->Bump->SetHeightImageData(
+      this->Request.BumpArray.empty() ? this->Request.BumpImage : nullptr);
+    this->Bump->SetBumpScale(this->Request.BumpScale);
+    return this->Run(this->Bump, input);
+  }
+
+  // Runs a polydata filter on input; its vtkErrorMacro message becomes this->Error.
+  vtkSmartPointer<vtkPolyData> Run(vtkPolyDataAlgorithm* filter, vtkPolyData* input)
+  {
+    filter->SetInputData(input);
+    std::string filterError;
     vtkNew<vtkCallbackCommand> onError;
-    onError->SetClientData(&normalsError);
+    onError->SetClientData(&filterError);
     onError->SetCallback(
       [](vtkObject*, unsigned long, void* message, void* text)
       {
-        // "ERROR: In file, line N\nvtkBoundaryAwareNormals (0x..): what\n\n": keep "what".
+        // "ERROR: In file, line N\nvtkClass (0x..): what\n\n": keep "what".
         std::string line(static_cast<const char*>(text));
         const std::size_t at = line.find("): ");
         line = at == std::string::npos ? line : line.substr(at + 3);
         *static_cast<std::string*>(message) = line.substr(0, line.find('\n'));
       });
-    const unsigned long tag = this->Normals->AddObserver(vtkCommand::ErrorEvent, onError);
-    this->Normals->Update();
-    this->Normals->RemoveObserver(tag);
-    if (!normalsError.empty())
+    const unsigned long tag = filter->AddObserver(vtkCommand::ErrorEvent, onError);
+    filter->Update();
+    filter->RemoveObserver(tag);
+    vtkSmartPointer<vtkPolyData> output = filter->GetOutput();
+    filter->SetInputData(nullptr); // hold no reference to the caller's data
+    if (!filterError.empty())
     {
-      this->Error = normalsError;
+      this->Error = filterError;
       return nullptr;
     }
-    vtkSmartPointer<vtkPolyData> output = this->Normals->GetOutput();
-    this->Normals->SetInputData(nullptr); // hold no reference to the caller's data
-    return output;
+    // A copy of the structure: the filter reuses its output object on the next leaf.
+    auto copy = vtkSmartPointer<vtkPolyData>::New();
+    copy->ShallowCopy(output);
+    return copy;
+  }
+
+  bool ExtractTexCoords(vtkPolyData* input, TriangleMesh& leaf)
+  {
+    vtkDataArray* tcoords = input->GetPointData()->GetTCoords();
+    if (!tcoords || tcoords->GetNumberOfComponents() < 2 ||
+      tcoords->GetNumberOfTuples() != input->GetNumberOfPoints())
+    {
+      this->Error = "the bump map needs 2D texture coordinates on every point";
+      return false;
+    }
+    leaf.TexCoords.resize(leaf.Points.size());
+    for (vtkIdType i = 0; i < tcoords->GetNumberOfTuples(); ++i)
+    {
+      leaf.TexCoords[i] = glm::vec2(tcoords->GetComponent(i, 0), tcoords->GetComponent(i, 1));
+    }
+    return true;
   }
 
   bool ExtractPoints(vtkPolyData* input, TriangleMesh& leaf)
@@ -430,6 +484,7 @@ private:
       TriangleMesh faceted;
       faceted.Points.reserve(3 * leaf.Triangles.size());
       faceted.Normals.reserve(3 * leaf.Triangles.size());
+      const bool withTexCoords = leaf.HasTexCoords();
       for (const glm::u32vec3& t : leaf.Triangles)
       {
         const glm::vec3 n(FacetNormal(leaf.Points[t[0]], leaf.Points[t[1]], leaf.Points[t[2]]));
@@ -438,6 +493,10 @@ private:
         {
           faceted.Points.push_back(leaf.Points[t[k]]);
           faceted.Normals.push_back(n);
+          if (withTexCoords)
+          {
+            faceted.TexCoords.push_back(leaf.TexCoords[t[k]]);
+          }
         }
         faceted.Triangles.emplace_back(first, first + 1, first + 2);
       }
@@ -455,6 +514,7 @@ private:
   vtkNew<vtkPolygon> Polygon;
   vtkNew<vtkIdList> Triangles;
   vtkNew<vtkBoundaryAwareNormals> Normals;
+  vtkNew<vtkBumpNormals> Bump;
 };
 
 } // namespace
@@ -498,6 +558,17 @@ bool RenderBridge::UpdateMesh(vtkDataObject* input, const MeshRequest& request, 
   {
     this->Mesh.Clear();
     return false;
+  }
+  this->Height = HeightMap();
+  if (request.BumpImage && request.BumpPerPixel)
+  {
+    if (!vtkBumpNormals::ExtractHeightSamples(
+          request.BumpImage, this->Height.Width, this->Height.Height, this->Height.Samples, error))
+    {
+      this->Mesh.Clear();
+      this->Height = HeightMap();
+      return false;
+    }
   }
   this->MeshValid = true;
   return true;

@@ -63,11 +63,21 @@ struct MeshRequest
   double FeatureAngle = 30.0; // degrees; surfaces split at sharper edges
   bool Splitting = true;      // off: only region labels and boundaries split
   std::string RegionArray;    // integer cell array of surface labels, or empty
+  // Bump mapping. A height image is applied per pixel (Phong) or per facet (flat) by the core,
+  // through texture coordinates; per vertex (Gouraud) by vtkBumpNormals. A height array is
+  // always per vertex.
+  vtkImageData* BumpImage = nullptr;
+  vtkMTimeType BumpImageTime = 0;
+  bool BumpPerPixel = false; // the image goes to the core rather than to vtkBumpNormals
+  std::string BumpArray;
+  double BumpScale = 1.0;
   bool operator==(const MeshRequest& other) const
   {
     return this->Normals == other.Normals && this->NeedsNormals == other.NeedsNormals &&
       this->FeatureAngle == other.FeatureAngle && this->Splitting == other.Splitting &&
-      this->RegionArray == other.RegionArray;
+      this->RegionArray == other.RegionArray && this->BumpImage == other.BumpImage &&
+      this->BumpImageTime == other.BumpImageTime && this->BumpPerPixel == other.BumpPerPixel &&
+      this->BumpArray == other.BumpArray && this->BumpScale == other.BumpScale;
   }
 };
 
@@ -103,6 +113,8 @@ public:
   /// false with a one-line reason and leaves the mesh empty.
   bool UpdateMesh(vtkDataObject* input, const MeshRequest& request, std::string& error);
   const TriangleMesh& GetMesh() const { return this->Mesh; }
+  /// The height map for per-pixel bump mapping, or null.
+  const HeightMap* GetHeightMap() const { return this->Height.IsValid() ? &this->Height : nullptr; }
   /// Bounds of the mesh's points; false when it has none.
   bool GetBounds(double bounds[6]) const;
 
@@ -120,6 +132,7 @@ private:
   void InScope(const std::function<void()>& work) const;
 
   TriangleMesh Mesh;
+  HeightMap Height;
   const vtkDataObject* MeshInput = nullptr;
   vtkMTimeType MeshInputTime = 0;
   MeshRequest MeshRequested;

@@ -22,12 +22,19 @@ vtkScanlineShade::vtkScanlineShade()
   : Lights(vtkLightCollection::New())
   , Bridge(new scanshade::RenderBridge)
 {
+  this->SetNumberOfInputPorts(2); // 0: the surface; 1 (optional): a bump height image
+}
+
+void vtkScanlineShade::SetBumpMapData(vtkImageData* image)
+{
+  this->SetInputData(1, image);
 }
 
 vtkScanlineShade::~vtkScanlineShade()
 {
   this->SetCamera(nullptr);
   this->SetRegionArrayName(nullptr);
+  this->SetBumpArrayName(nullptr);
   this->Lights->Delete();
 }
 
@@ -59,8 +66,14 @@ vtkMTimeType vtkScanlineShade::GetMTime()
   return time;
 }
 
-int vtkScanlineShade::FillInputPortInformation(int, vtkInformation* info)
+int vtkScanlineShade::FillInputPortInformation(int port, vtkInformation* info)
 {
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+    return 1;
+  }
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
   info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkCompositeDataSet");
   return 1;
@@ -80,19 +93,32 @@ int vtkScanlineShade::RequestInformation(
   return 1;
 }
 
+int vtkScanlineShade::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  // The bump map is sampled anywhere: ask for all of it, not for the output's extent.
+  if (vtkInformation* bumpInfo = inputVector[1]->GetInformationObject(0))
+  {
+    bumpInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
+      bumpInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+  }
+  return 1;
+}
+
 int vtkScanlineShade::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
+  vtkImageData* bumpMap = vtkImageData::GetData(inputVector[1], 0);
   vtkImageData* output = vtkImageData::GetData(outputVector, 0);
-  if (!this->Render(input, output))
+  if (!this->Render(input, bumpMap, output))
   {
     output->Initialize(); // bad input: an empty image, never a partial one
   }
   return 1;
 }
 
-bool vtkScanlineShade::Render(vtkDataObject* input, vtkImageData* output)
+bool vtkScanlineShade::Render(vtkDataObject* input, vtkImageData* bumpMap, vtkImageData* output)
 {
   std::string error;
   scanshade::MeshRequest request;
@@ -101,6 +127,11 @@ bool vtkScanlineShade::Render(vtkDataObject* input, vtkImageData* output)
   request.FeatureAngle = this->FeatureAngle;
   request.Splitting = this->Splitting;
   request.RegionArray = this->RegionArrayName ? this->RegionArrayName : "";
+  request.BumpImage = bumpMap;
+  request.BumpImageTime = bumpMap ? bumpMap->GetMTime() : 0;
+  request.BumpPerPixel = this->BumpPerPixel && this->ShadingMode != VTK_GOURAUD;
+  request.BumpArray = this->BumpArrayName ? this->BumpArrayName : "";
+  request.BumpScale = this->BumpScale;
   if (!this->Bridge->UpdateMesh(input, request, error))
   {
     vtkErrorMacro(<< error);
@@ -133,6 +164,8 @@ bool vtkScanlineShade::Render(vtkDataObject* input, vtkImageData* output)
   scene.Surface.diffuse = this->Diffuse;
   scene.Surface.specular = this->Specular;
   scene.Surface.shininess = this->SpecularPower;
+  scene.Bump = this->Bridge->GetHeightMap();
+  scene.BumpScale = static_cast<float>(this->BumpScale);
 
   scanshade::RenderSettings settings;
   settings.Width = this->ImageSize[0];
@@ -210,6 +243,12 @@ void vtkScanlineShade::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
   os << indent << "Splitting: " << this->Splitting << "\n";
   os << indent << "RegionArrayName: " << (this->RegionArrayName ? this->RegionArrayName : "(none)")
+     << "\n";
+  os << indent << "BumpMap: " << (this->GetNumberOfInputConnections(1) ? "connected" : "(none)")
+     << "\n";
+  os << indent << "BumpScale: " << this->BumpScale << "\n";
+  os << indent << "BumpPerPixel: " << this->BumpPerPixel << "\n";
+  os << indent << "BumpArrayName: " << (this->BumpArrayName ? this->BumpArrayName : "(none)")
      << "\n";
   os << indent << "Background: " << this->Background << "\n";
   os << indent << "ClampIntensity: " << this->ClampIntensity << "\n";

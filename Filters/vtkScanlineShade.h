@@ -143,6 +143,25 @@ public:
   ///@}
 
   ///@{
+  /// Bump mapping (Blinn). A height image on input port 1 (a 2D vtkImageData, e.g. from
+  /// vtkPNGReader; heights are its values, times BumpScale) perturbs the normal through the
+  /// input's texture coordinates: per pixel in Phong shading, per facet in flat shading, per
+  /// vertex (vtkBumpNormals) in Gouraud shading. BumpArrayName instead names a point-data
+  /// height array, always applied per vertex. BumpScale defaults to 1.
+  void SetBumpMapConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+  void SetBumpMapData(vtkImageData* image);
+  vtkSetMacro(BumpScale, double);
+  vtkGetMacro(BumpScale, double);
+  vtkSetStringMacro(BumpArrayName);
+  vtkGetStringMacro(BumpArrayName);
+  /// Off: the height image is applied per vertex (vtkBumpNormals) in every mode (default on:
+  /// per pixel in Phong, per facet in flat shading).
+  vtkSetMacro(BumpPerPixel, bool);
+  vtkGetMacro(BumpPerPixel, bool);
+  vtkBooleanMacro(BumpPerPixel, bool);
+  ///@}
+
+  ///@{
   /// Background intensity (default 0), clamping of Intensity to [0,1] (default on), VTK's
   /// two-sided lighting (default on: a normal facing away from the viewer is flipped).
   vtkSetMacro(Background, double);
@@ -182,6 +201,7 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int ImageSize[2] = { 512, 512 };
@@ -199,6 +219,9 @@ protected:
   double FeatureAngle = 30.0;
   bool Splitting = true;
   char* RegionArrayName = nullptr;
+  double BumpScale = 1.0;
+  char* BumpArrayName = nullptr;
+  bool BumpPerPixel = true;
   double Background = 0.0;
   bool ClampIntensity = true;
   bool TwoSidedLighting = true;
@@ -208,7 +231,7 @@ private:
   vtkScanlineShade(const vtkScanlineShade&) = delete;
   void operator=(const vtkScanlineShade&) = delete;
 
-  bool Render(vtkDataObject* input, vtkImageData* output);
+  bool Render(vtkDataObject* input, vtkImageData* bumpMap, vtkImageData* output);
 
   std::unique_ptr<scanshade::RenderBridge> Bridge;
 };

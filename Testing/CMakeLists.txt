@@ -1,4 +1,5 @@
 add_subdirectory(Core)
+add_subdirectory(Bump)
 add_subdirectory(Cxx)
 add_subdirectory(Benchmarks)
 add_subdirectory(Downstream)

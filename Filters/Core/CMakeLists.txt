@@ -1,6 +1,7 @@
 # VTK-free core: GLM only. A static library of position-independent code, linked
 # privately into the VTK module and directly into the core unit tests.
 add_library(ScanShadeCore STATIC
+  BumpMap.cxx
   Clipping.cxx
   FrameBuffer.cxx
   Illumination.cxx

@@ -2,6 +2,7 @@
 // vertex normals, and triangles as point-index triples in input cell order.
 #pragma once
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include <cstdint>
@@ -13,17 +14,23 @@ namespace scanshade
 struct TriangleMesh
 {
   std::vector<glm::dvec3> Points;
-  std::vector<glm::vec3> Normals; // one per point, or empty
+  std::vector<glm::vec3> Normals;   // one per point, or empty
+  std::vector<glm::vec2> TexCoords; // one per point, or empty (per-pixel bump mapping)
   std::vector<glm::u32vec3> Triangles;
 
   bool HasNormals() const
   {
     return !this->Normals.empty() && this->Normals.size() == this->Points.size();
   }
+  bool HasTexCoords() const
+  {
+    return !this->TexCoords.empty() && this->TexCoords.size() == this->Points.size();
+  }
   void Clear()
   {
     this->Points.clear();
     this->Normals.clear();
+    this->TexCoords.clear();
     this->Triangles.clear();
   }
 };

@@ -88,6 +88,7 @@ struct Renderer::Frame
   glm::vec3 ParallelViewVector; // towards the viewer
   int Bands;
   std::size_t Chunks;
+  bool Bump; // a height map to perturb normals with, texture coordinates, a non-zero scale
 
   // The unit vector towards the viewer from eye-relative point p.
   glm::vec3 ViewVector(const glm::vec3& p) const
@@ -160,6 +161,8 @@ bool Renderer::Render(
   f.ParallelViewVector = SafeNormalize(-input.View.ViewDirection);
   f.Bands = (settings.Height + kBandHeight - 1) / kBandHeight;
   f.Chunks = (mesh.Triangles.size() + kChunkSize - 1) / kChunkSize;
+  f.Bump = input.Bump && input.Bump->IsValid() && input.BumpScale != 0.0f && mesh.HasTexCoords() &&
+    settings.Mode != ShadingMode::Gouraud;
   f.Normals = nullptr;
   if (settings.Mode != ShadingMode::Flat)
   {
@@ -544,6 +547,9 @@ struct TriangleSetup
   glm::vec3 N0{ 0.0f }, N10{ 0.0f }, N20{ 0.0f }; // Phong normals, flipped when back-facing
   glm::vec3 P0{ 0.0f }, P10{ 0.0f }, P20{ 0.0f }; // Phong eye-relative positions
   glm::vec3 Facet{ 0.0f };                        // Phong fallback for a cancelled normal
+  float Sign = 1.0f;                              // -1: back-facing under two-sided lighting
+  BumpFrame Tangents{};                           // bump mapping: P_u, P_v of the triangle
+  glm::vec2 T0{ 0.0f }, T10{ 0.0f }, T20{ 0.0f }; // bump mapping: texture coordinates
 };
 constexpr std::size_t kSetupCacheSize = 256;
 
@@ -595,14 +601,36 @@ struct Renderer::Kernels
     const bool backFacing =
       f.Settings->TwoSidedLighting && glm::dot(s.Facet, f.ViewVector(centroid)) < 0.0f;
     const float sign = backFacing ? -1.0f : 1.0f;
-    s.Facet *= sign;
+    s.Sign = sign;
+    if (f.Bump)
+    {
+      const auto& uv = c.Mesh->TexCoords;
+      glm::dvec3 world[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        world[k] = glm::dvec3(f.Input->ModelMatrix * glm::dvec4(c.Mesh->Points[tri[k]], 1.0));
+      }
+      s.Tangents = MakeBumpFrame(world[0], world[1], world[2], glm::dvec2(uv[tri[0]]),
+        glm::dvec2(uv[tri[1]]), glm::dvec2(uv[tri[2]]));
+      s.T0 = uv[tri[0]];
+      s.T10 = uv[tri[1]] - s.T0;
+      s.T20 = uv[tri[2]] - s.T0;
+    }
     switch (f.Settings->Mode)
     {
       case ShadingMode::Flat:
+        if (f.Bump)
+        {
+          // One perturbation per facet, at the centroid, like the rest of flat shading.
+          const glm::vec2 uv = s.T0 + (s.T10 + s.T20) / 3.0f;
+          s.Facet = BumpNormal(*f.Input->Bump, s.Tangents, f.Input->BumpScale, uv, s.Facet);
+        }
+        s.Facet *= sign;
         s.Intensity = f.Shade(centroid, s.Facet);
         break;
       case ShadingMode::Gouraud:
       {
+        s.Facet *= sign;
         // Front-facing corners were lit once per vertex; a back-facing triangle relights its
         // corners with flipped normals.
         float corner[3];
@@ -619,6 +647,7 @@ struct Renderer::Kernels
         break;
       }
       case ShadingMode::Phong:
+        s.Facet *= sign;
         s.N0 = sign * r.VertexNormal[tri[0]];
         s.N10 = sign * r.VertexNormal[tri[1]] - s.N0;
         s.N20 = sign * r.VertexNormal[tri[2]] - s.N0;
@@ -630,7 +659,7 @@ struct Renderer::Kernels
   }
 
   template <ShadingMode Mode, bool Perspective, bool PerspectiveWeights, bool ParallelView,
-    Lighting Light, bool Specular>
+    Lighting Light, bool Specular, bool Bump = false>
   static std::size_t ShadeRows(const Context& c, std::size_t pixelBegin, std::size_t pixelEnd)
   {
     const Renderer& r = *c.Self;
@@ -704,6 +733,13 @@ struct Renderer::Kernels
         const float length2 = glm::dot(n, n);
         // Opposing vertex normals can cancel: fall back to the facet's own normal.
         n = length2 > 1e-12f ? n / std::sqrt(length2) : s.Facet;
+        if (Bump)
+        {
+          // Perturb the surface's own normal, then flip it for a back-facing triangle.
+          const glm::vec2 uv = s.T0 + w.x * s.T10 + w.y * s.T20;
+          n = s.Sign *
+            BumpNormal(*c.F->Input->Bump, s.Tangents, c.F->Input->BumpScale, uv, s.Sign * n);
+        }
         const glm::vec3 p = s.P0 + w.x * s.P10 + w.y * s.P20;
         glm::vec3 v = parallelView;
         if (!ParallelView)
@@ -756,6 +792,13 @@ struct Renderer::Kernels
     const auto& lights = model.GetLights();
     const bool one = !general && lights.size() == 1 && !lights.front().spot;
     const bool specular = model.UsesSpecular();
+    if (Mode == ShadingMode::Phong && f.Bump)
+    {
+      Append(name, "-general-bump");
+      return parallel
+        ? &ShadeRows<Mode, Perspective, PerspectiveWeights, true, Lighting::General, true, true>
+        : &ShadeRows<Mode, Perspective, PerspectiveWeights, false, Lighting::General, true, true>;
+    }
     if (Mode != ShadingMode::Phong || !one)
     {
       Append(name, Mode == ShadingMode::Phong ? "-general" : "");

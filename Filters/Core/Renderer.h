@@ -16,6 +16,7 @@
 // never on how bands are shared among threads: images are bit-identical for any thread count.
 #pragma once
 
+#include "BumpMap.h"
 #include "Camera.h"
 #include "FrameBuffer.h"
 #include "Illumination.h"
@@ -70,6 +71,11 @@ struct Scene
   Camera View;
   std::vector<Light> Lights;
   Material Surface;
+  /// Blinn bump mapping from a height map through the mesh's texture coordinates: per pixel in
+  /// Phong shading, per facet (at the centroid) in flat shading. Gouraud takes per-vertex
+  /// perturbed normals instead (vtkBumpNormals). Ignored without texture coordinates.
+  const HeightMap* Bump = nullptr;
+  float BumpScale = 1.0f;
 };
 
 struct RenderStats

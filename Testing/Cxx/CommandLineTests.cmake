@@ -16,7 +16,10 @@ set(cases
   "NegativeLight|render^^--light^^1,2,3,-1^^-o^^${out}/negative.png"
   "BadOutputExtension|render^^-o^^${out}/image.jpg"
   "NoOutput|render^^--source^^sphere"
-  "UnknownCommand|paint^^-o^^${out}/paint.png")
+  "UnknownCommand|paint^^-o^^${out}/paint.png"
+  "MissingBumpArray|render^^--bump-array^^height^^-o^^${out}/bump-array.png"
+  "MissingBumpMap|render^^--bump-map^^${bad}/does-not-exist.png^^-o^^${out}/bump-map.png"
+  "BumpMapWithoutTexCoords|render^^--input^^${bad}/no-tcoords.vtk^^--bump-map^^${PROJECT_SOURCE_DIR}/Data/BumpMaps/dimples.png^^-o^^${out}/no-tcoords.png")
 foreach(case IN LISTS cases)
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 name)

@@ -45,3 +45,19 @@ scanshade_add_image_test(NAME Image.CubeAveragedNormals-gouraud
   ARGS --source cube --mode gouraud --normals averaged --size 200x200 --camera-position 2,1.5,2.5
     --light 3,4,5
   BASELINE "${baseline}/CubeAveragedNormals-gouraud.png")
+
+# A bumpy sphere (Data/BumpMaps/dimples.png through VTK's textured sphere): the height image
+# per facet in flat shading, per vertex in Gouraud and Phong shading, per pixel in Phong.
+set(bumps --source sphere --resolution 48 --bump-map "${PROJECT_SOURCE_DIR}/Data/BumpMaps/dimples.png"
+  --bump-scale 0.0002 ${view} ${key_light})
+scanshade_add_image_test(NAME Image.BumpySphere-flat-per-facet
+  ARGS ${bumps} --mode flat
+  BASELINE "${baseline}/BumpySphere-flat-per-facet.png")
+foreach(mode IN ITEMS gouraud phong)
+  scanshade_add_image_test(NAME Image.BumpySphere-${mode}-per-vertex
+    ARGS ${bumps} --mode ${mode} --bump-per-vertex
+    BASELINE "${baseline}/BumpySphere-${mode}-per-vertex.png")
+endforeach()
+scanshade_add_image_test(NAME Image.BumpySphere-phong-per-pixel
+  ARGS ${bumps} --mode phong
+  BASELINE "${baseline}/BumpySphere-phong-per-pixel.png")
