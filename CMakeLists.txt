@@ -85,6 +85,39 @@ install(FILES
   cmake/ScanShadeRunImageTest.cmake
   DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/ScanShade")
 
+# --- Python: `from scanshade import vtkScanlineShade` in pvpython/pvbatch (or VTK's python) -----
+option(SCANSHADE_WRAP_PYTHON "Wrap ScanShade::Filters for Python (the VTK that was found)" ${SCANSHADE_WITH_PARAVIEW})
+if(SCANSHADE_WRAP_PYTHON)
+  if(SCANSHADE_WITH_PARAVIEW)
+    find_package(VTK REQUIRED COMPONENTS WrappingPythonCore Python PATHS "${ParaView_DIR}/vtk" NO_DEFAULT_PATH)
+  else()
+    find_package(VTK REQUIRED COMPONENTS WrappingPythonCore Python)
+  endif()
+  vtk_module_python_default_destination(SCANSHADE_PYTHON_DESTINATION)
+  # The extension sits in <prefix>/<python dir>/scanshade and finds libScanShadeFilters in <libdir>.
+  file(RELATIVE_PATH scanshade_python_rpath "/prefix/${SCANSHADE_PYTHON_DESTINATION}/scanshade"
+    "/prefix/${CMAKE_INSTALL_LIBDIR}")
+  list(APPEND CMAKE_INSTALL_RPATH "$ORIGIN/${scanshade_python_rpath}")
+  vtk_module_wrap_python(
+    MODULES ScanShade::Filters
+    TARGET ScanShade::Python
+    PYTHON_PACKAGE scanshade
+    MODULE_DESTINATION "${SCANSHADE_PYTHON_DESTINATION}"
+    CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/ScanShade"
+    INSTALL_EXPORT ScanShadePython
+    INSTALL_HEADERS OFF
+    BUILD_STATIC OFF)
+  file(GENERATE OUTPUT "${CMAKE_BINARY_DIR}/${SCANSHADE_PYTHON_DESTINATION}/scanshade/__init__.py"
+    CONTENT "\"\"\"ScanShade: the lecture's flat, Gouraud and Phong shading on the CPU (VTK classes).\n\nfrom scanshade import vtkScanlineShade, vtkBoundaryAwareNormals, vtkScanlinePolyDataMapper\n\"\"\"\nfrom .ScanShadeFilters import *\n")
+  install(FILES "${CMAKE_BINARY_DIR}/${SCANSHADE_PYTHON_DESTINATION}/scanshade/__init__.py"
+    DESTINATION "${SCANSHADE_PYTHON_DESTINATION}/scanshade")
+endif()
+
+# --- ParaView plugin (Plugin/) -----------------------------------------------------------------
+if(SCANSHADE_BUILD_PLUGIN)
+  add_subdirectory(Plugin)
+endif()
+
 if(BUILD_TESTING)
   add_subdirectory(Testing)
 endif()

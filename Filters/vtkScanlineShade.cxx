@@ -176,6 +176,9 @@ bool vtkScanlineShade::Render(vtkDataObject* input, vtkImageData* bumpMap, vtkIm
   settings.ClampIntensity = this->ClampIntensity;
   settings.Background = static_cast<float>(this->Background);
   settings.TwoSidedLighting = this->TwoSidedLighting;
+  // Mesh extraction (and normals) take the first tenth; ParaView's progress bar follows.
+  this->UpdateProgress(0.1);
+  settings.Progress = [this](double fraction) { this->UpdateProgress(0.1 + 0.9 * fraction); };
   if (!this->Bridge->Render(scene, settings, this->NumberOfThreads, error))
   {
     vtkErrorMacro(<< error);

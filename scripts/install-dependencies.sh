@@ -5,7 +5,8 @@
 set -euo pipefail
 packages=(
   cmake ninja-build g++
-  paraview-dev python3-paraview libopenmpi-dev libglew-dev libgl1-mesa-dev
+  paraview-dev python3-paraview libopenmpi-dev openmpi-bin libglew-dev libgl1-mesa-dev
+  python3-numpy python3-pil
   libopenmesh-dev libglm-dev
   xvfb xauth libgl1-mesa-dri
 )

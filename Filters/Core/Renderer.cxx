@@ -185,9 +185,18 @@ bool Renderer::Render(
   this->PixelWeights.resize(frame.GetNumberOfPixels());
 
   RenderStats local;
+  auto progress = [&settings](double fraction)
+  {
+    if (settings.Progress)
+    {
+      settings.Progress(fraction);
+    }
+  };
   this->SetUpVertices(f);
+  progress(0.2);
   const Clock::time_point setUp = Clock::now();
   this->BinTriangles(f, local);
+  progress(0.3);
   const Clock::time_point binned = Clock::now();
   this->For(std::size_t(f.Bands),
     [&](std::size_t begin, std::size_t end)
@@ -197,6 +206,7 @@ bool Renderer::Render(
         this->RasterizeBand(f, int(band));
       }
     });
+  progress(0.7);
   const Clock::time_point rasterized = Clock::now();
   std::vector<std::size_t> shadedPerBand(f.Bands, 0);
   this->For(std::size_t(f.Bands),
@@ -207,6 +217,7 @@ bool Renderer::Render(
         shadedPerBand[band] = this->ShadeBand(f, int(band));
       }
     });
+  progress(1.0);
   const Clock::time_point shaded = Clock::now();
 
   if (stats)

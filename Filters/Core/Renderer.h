@@ -59,6 +59,9 @@ struct RenderSettings
   float Background = 0.0f;
   bool TwoSidedLighting = true; // VTK's default: back-facing triangles are lit from behind
   bool BackfaceCulling = false;
+  /// Called from the rendering thread after each stage with the fraction done (0..1], e.g. to
+  /// move a progress bar; may be empty.
+  std::function<void(double)> Progress;
   /// Tests only: shade with the general kernel instead of the one specialised for the scene
   /// (the two give bit-identical images).
   bool GeneralKernel = false;

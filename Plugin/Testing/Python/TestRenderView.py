@@ -1,0 +1,109 @@
+"""ParaView.RenderView: a render view with the Scanline Surface representation (pvbatch, X).
+
+usage: pvbatch TestRenderView.py PLUGIN.so SCANSHADE_EXE BASELINE.png OUTDIR
+
+A coarse sphere shown as "Scanline Surface" (Gouraud: Mach bands on its 12 x 12 facets), with a
+GPU-drawn Surface cone pushed through it, so the screenshot shows the CPU image depth-composited
+with ParaView's own geometry. The screenshot is compared with BASELINE by `scanshade compare`
+(vtkImageDifference semantics); SCANSHADE_REGENERATE_BASELINES=1 rewrites the baseline.
+"""
+import os
+import shutil
+import subprocess
+import sys
+
+from paraview.simple import *
+from paraview.vtk.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkIOImage import vtkPNGReader
+import numpy as np
+
+plugin, scanshade, baseline, outdir = sys.argv[1:5]
+LoadPlugin(plugin, ns=globals())
+failures = []
+
+
+def check(condition, message):
+    print(("ok   " if condition else "FAIL ") + message)
+    if not condition:
+        failures.append(message)
+
+
+view = CreateView("RenderView")
+view.ViewSize = [400, 300]
+view.OrientationAxesVisibility = 0
+view.Background = [0.2, 0.2, 0.3]
+view.UseColorPaletteForBackground = 0
+
+sphere = Sphere(ThetaResolution=12, PhiResolution=12)
+display = Show(sphere, view)
+ColorBy(display, ("POINTS", None))
+display.SetRepresentationType("Scanline Surface")
+check(display.Representation == "Scanline Surface", "representation type is offered")
+display.ScanlineShadingMode = "Gouraud"
+display.Specular = 0.3
+display.SpecularPower = 30.0
+display.Ambient = 0.1
+display.Diffuse = 0.7
+
+cone = Cone(Center=[0.3, 0, 0], Height=2.0, Radius=0.2, Resolution=32)
+cone_display = Show(cone, view)
+ColorBy(cone_display, ("POINTS", None))
+cone_display.DiffuseColor = [1.0, 0.4, 0.1]
+
+view.CameraPosition = [0.4, 0.6, 3.2]
+view.CameraFocalPoint = [0.1, 0, 0]
+view.CameraViewUp = [0, 1, 0]
+view.CameraViewAngle = 30
+Render(view)
+
+shot = os.path.join(outdir, "RenderViewScanlineSurface.png")
+SaveScreenshot(shot, view, ImageResolution=[400, 300], TransparentBackground=0)
+reader = vtkPNGReader()
+reader.SetFileName(shot)
+reader.Update()
+rgb = vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars()).reshape(300, 400, -1)[:, :, :3]
+rgb = rgb.astype(int)
+grey = (rgb[:, :, 0] == rgb[:, :, 1]) & (rgb[:, :, 1] == rgb[:, :, 2]) & (rgb[:, :, 0] > 20)
+orange = (rgb[:, :, 0] > rgb[:, :, 2] + 60)
+check(grey.sum() > 10000, "the CPU-shaded sphere is drawn, in grey (%d pixels)" % grey.sum())
+check(orange.sum() > 500, "the GPU cone is drawn (%d pixels)" % orange.sum())
+# Depth compositing: the cone pierces the sphere, so part of it is hidden. Its visible pixels
+# in the sphere's disc must exist (in front) and be fewer than without the sphere.
+Hide(sphere, view)
+Render(view)
+alone = os.path.join(outdir, "RenderViewConeAlone.png")
+SaveScreenshot(alone, view, ImageResolution=[400, 300], TransparentBackground=0)
+reader.SetFileName(alone)
+reader.Modified()
+reader.Update()
+rgb2 = vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars()).reshape(300, 400, -1)[:, :, :3]
+orange_alone = (rgb2[:, :, 0].astype(int) > rgb2[:, :, 2].astype(int) + 60)
+check(orange.sum() < orange_alone.sum(), "the sphere hides part of the cone (%d < %d pixels)"
+      % (orange.sum(), orange_alone.sum()))
+
+# Phong differs from Gouraud in the view.
+Show(sphere, view)
+display.ScanlineShadingMode = "Phong"
+Render(view)
+phong = os.path.join(outdir, "RenderViewPhong.png")
+SaveScreenshot(phong, view, ImageResolution=[400, 300], TransparentBackground=0)
+reader.SetFileName(phong)
+reader.Modified()
+reader.Update()
+rgb3 = vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars()).reshape(300, 400, -1)[:, :, :3]
+check(np.any(rgb3 != rgb), "Phong and Gouraud differ in the view")
+
+if os.environ.get("SCANSHADE_REGENERATE_BASELINES"):
+    shutil.copyfile(shot, baseline)
+    print("baseline regenerated: " + baseline)
+else:
+    result = subprocess.run([scanshade, "compare", shot, baseline, "--diff",
+                             os.path.join(outdir, "RenderViewScanlineSurface-diff.png")],
+                            capture_output=True, text=True)
+    print(result.stdout.strip(), result.stderr.strip())
+    check(result.returncode == 0, "screenshot matches " + baseline)
+
+if failures:
+    print("%d check(s) failed" % len(failures))
+    sys.exit(1)
+print("all checks passed")

@@ -1,0 +1,16 @@
+# ParaView.Install: install the build into PREFIX, then auto-load the installed plugin.
+file(REMOVE_RECURSE "${PREFIX}")
+execute_process(COMMAND "${CMAKE_COMMAND}" --install "${BUILD}" --prefix "${PREFIX}"
+  OUTPUT_QUIET RESULT_VARIABLE result)
+if(NOT result EQUAL 0)
+  message(FATAL_ERROR "cmake --install failed")
+endif()
+if(NOT EXISTS "${PREFIX}/${PLUGIN_SUBDIR}/ScanShade.so")
+  message(FATAL_ERROR "no plugin at ${PREFIX}/${PLUGIN_SUBDIR}/ScanShade.so")
+endif()
+set(ENV{PV_PLUGIN_PATH} "${PREFIX}/${PLUGIN_SUBDIR}")
+unset(ENV{PYTHONPATH})
+execute_process(COMMAND "${PVBATCH}" "${SCRIPT}" RESULT_VARIABLE result TIMEOUT 90)
+if(NOT result EQUAL 0)
+  message(FATAL_ERROR "the installed plugin did not load and run")
+endif()
