@@ -213,10 +213,17 @@ vtkSmartPointer<vtkPolyData> ReadWith(const std::string& path)
 {
   vtkNew<Reader> reader;
   reader->SetFileName(path.c_str());
+  // A reader that only warns (VTK's legacy reader on a NORMALS section shorter than the points:
+  // "Error reading ascii data") still reports success and pads the array: refuse that file too.
+  auto* window = CapturingOutputWindow::SafeDownCast(vtkOutputWindow::GetInstance());
+  if (window)
+    window->Clear();
   reader->Update();
   vtkSmartPointer<vtkPolyData> output = reader->GetOutput();
   if (reader->GetErrorCode() != 0)
     throw RunError("cannot read '" + path + "'");
+  if (window && !window->GetLastWarning().empty())
+    throw RunError("cannot read '" + path + "': " + window->GetLastWarning());
   return output;
 }
 

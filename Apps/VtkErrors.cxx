@@ -10,9 +10,12 @@ vtkStandardNewMacro(CapturingOutputWindow);
 
 void CapturingOutputWindow::DisplayText(const char* text)
 {
-  if (!text || this->GetCurrentMessageType() != vtkOutputWindow::MESSAGE_TYPE_ERROR)
+  const int type = this->GetCurrentMessageType();
+  const bool warning = type == vtkOutputWindow::MESSAGE_TYPE_WARNING ||
+    type == vtkOutputWindow::MESSAGE_TYPE_GENERIC_WARNING;
+  if (!text || (type != vtkOutputWindow::MESSAGE_TYPE_ERROR && !warning))
   {
-    return; // warnings and debug text are not the user's business here
+    return; // debug text is not the user's business here
   }
   // "ERROR: In file.cxx, line N\nvtkClass (0x...): what happened\n\n": keep "what happened".
   std::string message(text);
@@ -27,7 +30,7 @@ void CapturingOutputWindow::DisplayText(const char* text)
   {
     line = line.substr(origin + 3);
   }
-  this->LastError = line;
+  (warning ? this->LastWarning : this->LastError) = line;
 }
 
 CapturingOutputWindow* CapturingOutputWindow::Install()

@@ -18,7 +18,13 @@ public:
   void DisplayText(const char* text) override;
   /// The last error's own words ("point 3 has a non-finite coordinate"), or empty.
   const std::string& GetLastError() const { return this->LastError; }
-  void Clear() { this->LastError.clear(); }
+  /// The last warning's own words ("Error reading ascii data..."), or empty.
+  const std::string& GetLastWarning() const { return this->LastWarning; }
+  void Clear()
+  {
+    this->LastError.clear();
+    this->LastWarning.clear();
+  }
 
   /// Installs a capturing window as VTK's output window and returns it.
   static CapturingOutputWindow* Install();
@@ -28,6 +34,7 @@ protected:
 
 private:
   std::string LastError;
+  std::string LastWarning;
 };
 
 } // namespace scanshade::app

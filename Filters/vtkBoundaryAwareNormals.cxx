@@ -347,6 +347,26 @@ bool vtkBoundaryAwareNormals::ValidateInput(vtkPolyData* input)
     vtkErrorMacro("Input points contain NaN or infinite coordinates.");
     return false;
   }
+  // Point and cell arrays are copied (or, for the region labels, read) per point and per cell:
+  // one shorter than the points or cells would be read out of bounds.
+  vtkDataSetAttributes* attributes[2] = { input->GetPointData(), input->GetCellData() };
+  const vtkIdType expected[2] = { numPts, input->GetNumberOfCells() };
+  const char* what[2] = { "point", "cell" };
+  for (int a = 0; a < 2; ++a)
+  {
+    for (int k = 0; k < attributes[a]->GetNumberOfArrays(); ++k)
+    {
+      vtkAbstractArray* array = attributes[a]->GetAbstractArray(k);
+      if (array && array->GetNumberOfTuples() < expected[a])
+      {
+        vtkErrorMacro("The " << what[a] << " data array '"
+                             << (array->GetName() ? array->GetName() : "(unnamed)") << "' has "
+                             << array->GetNumberOfTuples() << " tuples for " << expected[a] << " "
+                             << what[a] << "s.");
+        return false;
+      }
+    }
+  }
   return true;
 }
 

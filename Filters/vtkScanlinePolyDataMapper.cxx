@@ -97,6 +97,12 @@ void vtkScanlinePolyDataMapper::ComputeBounds()
 
 vtkImageData* vtkScanlinePolyDataMapper::RenderImage(vtkRenderer* renderer, vtkActor* actor)
 {
+  if (!this->GetInputDataObject(0, 0))
+  {
+    vtkErrorMacro(<< "No input!"); // as RenderPiece says; not a background image
+    this->Image->Initialize();
+    return this->Image;
+  }
   if (!this->Static && this->GetInputAlgorithm())
   {
     this->GetInputAlgorithm()->Update();

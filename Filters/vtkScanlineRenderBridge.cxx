@@ -624,6 +624,17 @@ bool RenderBridge::Render(
     error = message.str();
     return false;
   }
+  // vtkSetClampMacro (and vtkProperty's setters) let NaN through: a NaN coefficient would reach
+  // every pixel. Infinite ones too (ambient inf gives inf without clamping, NaN after 0 * inf).
+  const Material& m = scene.Surface;
+  if (!std::isfinite(m.ambient) || !std::isfinite(m.diffuse) || !std::isfinite(m.specular) ||
+    !std::isfinite(m.shininess) || !std::isfinite(settings.Background) || m.ambient < 0.0 ||
+    m.diffuse < 0.0 || m.specular < 0.0 || m.shininess < 0.0)
+  {
+    error = "the material (ambient, diffuse, specular, specular power) and the background must "
+            "be finite and not negative";
+    return false;
+  }
   scene.Mesh = &this->Mesh;
   // ParaView's VTK defaults to the Sequential backend although STDThread is compiled in.
   const char* backend = vtkSMPTools::GetBackend();

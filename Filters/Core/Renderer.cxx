@@ -550,8 +550,8 @@ namespace
 struct TriangleSetup
 {
   std::uint32_t Id = Renderer::kNoTriangle;
+  std::uint64_t Generation = 0; // the band shading that set this entry up
   float Q1 = 1.0f, Q2 = 1.0f;              // 1/w at corners 1 and 2: perspective weights
-  float D0 = 0.0f, D10 = 0.0f, D20 = 0.0f; // eye depth
   float Intensity = 0.0f;                  // flat
   float I0 = 0.0f, I10 = 0.0f, I20 = 0.0f; // Gouraud
   float IMin = 0.0f, IMax = 0.0f;
@@ -562,7 +562,10 @@ struct TriangleSetup
   BumpFrame Tangents{};                           // bump mapping: P_u, P_v of the triangle
   glm::vec2 T0{ 0.0f }, T10{ 0.0f }, T20{ 0.0f }; // bump mapping: texture coordinates
 };
-constexpr std::size_t kSetupCacheSize = 256;
+// The cache has a power-of-two number of entries, about twice the triangles binned to the band
+// (so nearly every visible triangle is set up once per band), within these bounds.
+constexpr std::size_t kMinSetupCache = 256;
+constexpr std::size_t kMaxSetupCache = 1 << 16;
 
 } // namespace
 
@@ -584,6 +587,8 @@ struct Renderer::Kernels
     const Frame* F;
     const TriangleMesh* Mesh;
     TriangleSetup* Cache;
+    std::size_t CacheMask;    // entries - 1
+    std::uint64_t Generation; // entries of other bands (or frames) are stale
     float* Intensity;
     float* Depth;
     std::uint8_t* Mask;
@@ -599,9 +604,6 @@ struct Renderer::Kernels
     s.Id = t;
     s.Q1 = static_cast<float>(1.0 / r.VertexClip[tri[1]].w);
     s.Q2 = static_cast<float>(1.0 / r.VertexClip[tri[2]].w);
-    s.D0 = r.VertexDepth[tri[0]];
-    s.D10 = r.VertexDepth[tri[1]] - s.D0;
-    s.D20 = r.VertexDepth[tri[2]] - s.D0;
     // Two-sided lighting as VTK does it: a triangle facing away from the viewer (by its
     // winding) is lit with its normals flipped. Decided per triangle, not per pixel, so
     // interpolated normals near a silhouette are never flipped one pixel at a time.
@@ -696,10 +698,11 @@ struct Renderer::Kernels
       }
       const std::uint32_t stored = r.PixelTriangle[pixel];
       const std::uint32_t t = stored & ~kClippedBit;
-      TriangleSetup& s = c.Cache[t % kSetupCacheSize];
-      if (s.Id != t)
+      TriangleSetup& s = c.Cache[t & c.CacheMask];
+      if (s.Id != t || s.Generation != c.Generation)
       {
         SetUp(c, t, s);
+        s.Generation = c.Generation;
       }
       glm::vec2 w = r.PixelWeights[pixel];
       if (!(stored & kClippedBit))
@@ -714,18 +717,21 @@ struct Renderer::Kernels
         w.x = ClampWeight(w.x, 1.0f);
         w.y = ClampWeight(w.y, 1.0f - w.x);
       }
-      // Depth from perspective-correct weights whatever the attribute interpolation.
-      if (Perspective && !PerspectiveWeights && !(stored & kClippedBit))
+      // Depth straight from the key: clip w is the eye depth along the view direction (vtkCamera's
+      // and glm's projections), and the key is 1/w interpolated linearly in the image (or -depth
+      // under a parallel projection). Interpolating the input triangle's corner depths instead
+      // cancels catastrophically when a clipped-away corner is far behind the eye (a corner at
+      // depth -1e30 gave relative errors of 1e23) and gives NaN (inf - inf) once a corner's
+      // float depth overflows. A depth beyond float range is no depth: the pixel stays background.
+      const float depth = Perspective ? 1.0f / key : -key;
+      if (!(std::abs(depth) <= std::numeric_limits<float>::max()))
       {
-        const glm::vec2 b = r.PixelWeights[pixel];
-        const float w1 = ClampWeight(b.x * s.Q1 / key, 1.0f);
-        const float w2 = ClampWeight(b.y * s.Q2 / key, 1.0f - w1);
-        c.Depth[pixel] = s.D0 + w1 * s.D10 + w2 * s.D20;
+        c.Intensity[pixel] = c.Background;
+        c.Mask[pixel] = 0;
+        c.Depth[pixel] = std::numeric_limits<float>::infinity();
+        continue;
       }
-      else
-      {
-        c.Depth[pixel] = s.D0 + w.x * s.D10 + w.y * s.D20;
-      }
+      c.Depth[pixel] = depth;
       float value;
       if (Mode == ShadingMode::Flat)
       {
@@ -887,10 +893,26 @@ std::size_t Renderer::ShadeBand(const Frame& f, int band)
   const int width = f.Settings->Width;
   const int rowBegin = band * kBandHeight;
   const int rowEnd = std::min(f.Settings->Height, rowBegin + kBandHeight);
-  // The cache lives with the thread: no allocation per band or frame once it exists.
+  // The cache lives with the thread and only grows: no allocation per band once it is big
+  // enough, and no clearing either, as each band shading has a generation of its own.
   thread_local std::vector<TriangleSetup> cache;
-  cache.assign(kSetupCacheSize, TriangleSetup());
-  const Kernels::Context context{ this, &f, f.Input->Mesh, cache.data(), f.Output->Intensity.data(),
+  thread_local std::uint64_t generation = 0;
+  std::size_t binned = 0;
+  for (std::size_t chunk = 0; chunk < f.Chunks; ++chunk)
+  {
+    binned += this->Bins[chunk][band].size();
+  }
+  std::size_t entries = kMinSetupCache;
+  while (entries < 2 * binned && entries < kMaxSetupCache)
+  {
+    entries *= 2;
+  }
+  if (cache.size() < entries)
+  {
+    cache.resize(entries);
+  }
+  const Kernels::Context context{ this, &f, f.Input->Mesh, cache.data(), entries - 1,
+    ++generation, f.Output->Intensity.data(),
     f.Output->Depth.data(), f.Output->Mask.data(), f.Settings->Background,
     f.Settings->ClampIntensity };
   const Kernels::RowShader shader = Kernels::Choose(f, f.Settings->GeneralKernel, nullptr);

@@ -66,6 +66,11 @@ add_test(NAME ParaView.Install
     "-DPLUGIN_SUBDIR=${CMAKE_INSTALL_LIBDIR}/${scanshade_plugin_subdir}/ScanShade"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/RunInstall.cmake")
 
+foreach(test ParaView.RenderView ParaView.GUI)
+  if(TEST ${test})
+    set_property(TEST ${test} PROPERTY RESOURCE_LOCK xvfb) # one xvfb-run -a at a time
+  endif()
+endforeach()
 foreach(test ParaView.Filters ParaView.AutoLoad ParaView.RenderView ParaView.GUI
     ParaView.MPI.Ranks2 ParaView.MPI.Ranks3 ParaView.Install)
   if(TEST ${test})

@@ -36,3 +36,39 @@ add_test(NAME CommandLine.ThreadDeterminism
     -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectThreadDeterminism.cmake")
 add_test(NAME CommandLine.Help COMMAND scanshade render --help)
 set_tests_properties(CommandLine.Help PROPERTIES PASS_REGULAR_EXPRESSION "--attenuation")
+
+# Issue 7 (the numerical stability suite): more bad input, each rejected with one stderr line
+# and no file. Label "extreme" as well, so the sanitizer build runs them.
+set(extreme_cases
+  "InfiniteCoordinates|render^^--input^^${bad}/inf-point.vtk^^-o^^${out}/inf.png"
+  "ShortNormalsFile|render^^--input^^${bad}/short-normals.vtk^^-o^^${out}/short-normals.png"
+  "NonPolyDataInput|render^^--input^^${bad}/image-data.vtk^^-o^^${out}/image-data.png"
+  "NonPolyDataXml|render^^--input^^${bad}/image-data.vtp^^-o^^${out}/image-data-xml.png"
+  "EmptyFile|render^^--input^^${bad}/empty.vtk^^-o^^${out}/empty-file.png"
+  "ZeroHeight|render^^--size^^10x0^^-o^^${out}/zero-height.png"
+  "NegativeWidth|render^^--size^^-5x10^^-o^^${out}/negative-width.png"
+  "OneRowBeyondCap|render^^--size^^16384x16385^^-o^^${out}/one-row.png"
+  "HugeWidth|render^^--size^^99999999999x2^^-o^^${out}/huge-width.png"
+  "InfiniteLight|render^^--light^^inf,0,0^^-o^^${out}/inf-light.png"
+  "NaNLightIntensity|render^^--light^^1,2,3,nan^^-o^^${out}/nan-light.png"
+  "ZeroDirectionalLight|render^^--directional-light^^0,0,0^^-o^^${out}/zero-direction.png"
+  "NegativeAttenuationK|render^^--attenuation^^lecture^^--attenuation-k^^-1^^-o^^${out}/k.png"
+  "InfiniteShininess|render^^--shininess^^inf^^-o^^${out}/inf-shininess.png"
+  "OverflowingNumber|render^^--ambient^^1e400^^-o^^${out}/overflow.png"
+  "ZeroViewAngle|render^^--view-angle^^0^^-o^^${out}/zero-angle.png"
+  "StraightViewAngle|render^^--view-angle^^180^^-o^^${out}/straight-angle.png"
+  "NegativeThreads|render^^--threads^^-1^^-o^^${out}/threads.png"
+  "CameraOnFocalPoint|render^^--camera-position^^0,0,5^^--focal-point^^0,0,5^^-o^^${out}/eye.png"
+  "NaNCamera|render^^--camera-position^^nan,0,5^^-o^^${out}/nan-camera.png"
+  "NaNBackground|render^^--background^^nan^^-o^^${out}/nan-background.png")
+foreach(case IN LISTS extreme_cases)
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 arguments)
+  string(REGEX MATCH "-o\\^\\^[^^]+$" output_option "${arguments}")
+  string(REPLACE "-o^^" "" output "${output_option}")
+  add_test(NAME CommandLine.Rejects${name}
+    COMMAND "${CMAKE_COMMAND}" "-DSCANSHADE=$<TARGET_FILE:scanshade>" "-DARGS=${arguments}"
+      "-DOUTPUT=${output}" -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectRejected.cmake")
+  set_tests_properties(CommandLine.Rejects${name} PROPERTIES LABELS "extreme")
+endforeach()
