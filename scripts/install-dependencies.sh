@@ -9,7 +9,7 @@ packages=(
   python3-numpy python3-pil
   libopenmesh-dev libglm-dev
   xvfb xauth libgl1-mesa-dri
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev gnuplot-nox
 )
 missing=()
 for package in "${packages[@]}"; do
