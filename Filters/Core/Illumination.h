@@ -146,7 +146,8 @@ float IlluminationModel::LightTerm(const PreparedLight& light, bool positional, 
     const float d = std::sqrt(glm::dot(toLight, toLight));
     // A light exactly on the surface has no direction: take the normal (full diffuse), the
     // limit of the model as the light approaches along the normal.
-    s = d > 0.0f ? toLight / d : n;
+    // One division and three products: cheaper than three divisions, per pixel and light.
+    s = d > 0.0f ? toLight * (1.0f / d) : n;
     if (attenuated)
     {
       const float denominator = light.a0 + d * (light.a1 + d * light.a2);

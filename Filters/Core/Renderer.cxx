@@ -749,7 +749,7 @@ struct Renderer::Kernels
         glm::vec3 n = s.N0 + w.x * s.N10 + w.y * s.N20;
         const float length2 = glm::dot(n, n);
         // Opposing vertex normals can cancel: fall back to the facet's own normal.
-        n = length2 > 1e-12f ? n / std::sqrt(length2) : s.Facet;
+        n = length2 > 1e-12f ? n * (1.0f / std::sqrt(length2)) : s.Facet;
         if (Bump)
         {
           // Perturb the surface's own normal, then flip it for a back-facing triangle.
@@ -762,7 +762,7 @@ struct Renderer::Kernels
         if (!ParallelView)
         {
           const float length = glm::length(p);
-          v = length > 0.0f ? -p / length : parallelView;
+          v = length > 0.0f ? p * (-1.0f / length) : parallelView;
         }
         switch (Light)
         {
