@@ -61,3 +61,7 @@ endforeach()
 scanshade_add_image_test(NAME Image.BumpySphere-phong-per-pixel
   ARGS ${bumps} --mode phong
   BASELINE "${baseline}/BumpySphere-phong-per-pixel.png")
+# The same textured sphere with a bump scale of 0: the smooth reference for the README's pictures.
+scanshade_add_image_test(NAME Image.BumpySphere-phong-scale0
+  ARGS ${bumps} --mode phong --bump-scale 0
+  BASELINE "${baseline}/BumpySphere-phong-scale0.png")
