@@ -11,7 +11,9 @@ build_dir=${SANITIZE_BUILD_DIR:-build-asan}
 flags="-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=undefined"
 flags="$flags -fno-omit-frame-pointer -g"
 if [ ! -f "$build_dir/build.ninja" ]; then
+  # The plugin and the Python wrapping are not in the suites run here: leave them out.
   cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DSCANSHADE_BUILD_PLUGIN=OFF -DSCANSHADE_WRAP_PYTHON=OFF \
     -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" \
     -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
     -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" \
