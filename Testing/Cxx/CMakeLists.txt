@@ -10,6 +10,7 @@ set(vtk_test_modules
 foreach(test IN ITEMS TestScanlineShade TestScanlinePolyDataMapper)
   add_executable(${test} ${test}.cxx)
   target_link_libraries(${test} PRIVATE ${vtk_test_modules})
+  target_include_directories(${test} PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Core") # CoreTest.h
   vtk_module_autoinit(TARGETS ${test}
     MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)
 endforeach()

@@ -6,6 +6,8 @@
 #include "vtkScanlinePolyDataMapper.h"
 #include "vtkScanlineShade.h"
 
+#include "CoreTest.h"
+
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCubeSource.h>
@@ -28,16 +30,6 @@
 
 namespace
 {
-int failures = 0;
-#define CHECK(condition)                                                                           \
-  do                                                                                               \
-  {                                                                                                \
-    if (!(condition))                                                                              \
-    {                                                                                              \
-      std::cerr << __FILE__ << ":" << __LINE__ << ": check failed: " #condition "\n";              \
-      ++failures;                                                                                  \
-    }                                                                                              \
-  } while (0)
 
 bool SameArrays(vtkImageData* a, vtkImageData* b)
 {
@@ -202,9 +194,5 @@ int main(int argc, char* argv[])
     CHECK(red > 1000);
     CHECK(greyWrong == 0);
   }
-  if (failures)
-    std::cerr << failures << " check(s) failed\n";
-  else
-    std::cout << "all checks passed\n";
-  return failures ? 1 : 0;
+  return coretest::Finish();
 }

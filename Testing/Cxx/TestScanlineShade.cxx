@@ -2,6 +2,8 @@
 // error and an empty image, composite input, and bit-identical images for any thread count.
 #include "vtkScanlineShade.h"
 
+#include "CoreTest.h"
+
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
@@ -24,16 +26,6 @@
 
 namespace
 {
-int failures = 0;
-#define CHECK(condition)                                                                           \
-  do                                                                                               \
-  {                                                                                                \
-    if (!(condition))                                                                              \
-    {                                                                                              \
-      std::cerr << __FILE__ << ":" << __LINE__ << ": check failed: " #condition "\n";              \
-      ++failures;                                                                                  \
-    }                                                                                              \
-  } while (0)
 
 // Counts vtkErrorMacro reports of an object instead of printing them.
 struct ErrorCounter
@@ -110,7 +102,7 @@ void ExpectRejected(vtkDataObject* input, const char* what, int width = 32, int 
   if (!rejected)
   {
     std::cerr << "not rejected: " << what << "\n";
-    ++failures;
+    ++coretest::Failures();
   }
 }
 
@@ -258,9 +250,5 @@ int main()
     CHECK(CountMask(shade->GetOutput()) == 0);
   }
 
-  if (failures)
-    std::cerr << failures << " check(s) failed\n";
-  else
-    std::cout << "all checks passed\n";
-  return failures ? 1 : 0;
+  return coretest::Finish();
 }
