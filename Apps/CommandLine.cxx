@@ -76,7 +76,7 @@ std::array<int, 2> ParseImageSize(const std::string& text, const std::string& op
   if (static_cast<long long>(width) * height > cap)
   {
     throw UsageError(option + " " + text +
-      " is beyond the memory cap of 16384x16384 pixels (about 21 bytes a pixel)");
+      " is beyond the memory cap of 16384x16384 pixels (25 bytes a pixel)");
   }
   return { width, height };
 }

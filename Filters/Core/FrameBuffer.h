@@ -10,8 +10,9 @@
 namespace scanshade
 {
 
-/// The largest image the core accepts: 16384 x 16384 pixels. Rendering keeps about 21 bytes
-/// per pixel (intensity, depth, mask and the visibility buffer), so this is about 5.6 GB.
+/// The largest image the core accepts: 16384 x 16384 pixels. Rendering keeps 25 bytes per pixel
+/// (intensity, depth and mask here; the renderer's visibility buffer of nearness key, triangle id
+/// and two weights), so this is about 6.7 GB.
 constexpr std::size_t kMaxPixels = std::size_t(16384) * 16384;
 
 struct FrameBuffer

@@ -9,7 +9,7 @@ target_include_directories(TestExtremeCore PRIVATE "${PROJECT_SOURCE_DIR}/Testin
 set(extreme_core_cases
   Shininess LightOnSurface Degenerate Slivers EdgeOn Translation Scale BeyondFloatRange NearPlane CameraInside
   BehindCamera DepthRange OpposingNormals NonManifold Winding LongSpans)
-# The two heavy cases: ~1 GB (ten million triangles) and ~5.6 GB (16384 x 16384) of memory.
+# The two heavy cases: ~1 GB (ten million triangles) and ~5 GB (16384 x 16384) of memory.
 set(extreme_heavy_cases ManyTriangles HugeTriangle)
 foreach(case IN LISTS extreme_core_cases extreme_heavy_cases)
   add_test(NAME Extreme.${case} COMMAND TestExtremeCore ${case})

@@ -1134,7 +1134,14 @@ void HugeTriangle()
     Figure(name + ".seconds", seconds);
     Figure(name + ".ns_per_pixel", 1e9 * seconds / pixels);
     Figure(name + ".bytes_per_pixel_grown", double(grown) / pixels);
-    CHECK(double(grown) <= 24.0 * pixels + (64 << 20)); // README: about 21 bytes per pixel
+    // The renderer touches at most 25 bytes a pixel (FrameBuffer.h: intensity, depth, mask, and
+    // the visibility buffer's key, triangle and weights); AddressSanitizer's shadow adds 1/8.
+#if defined(__SANITIZE_ADDRESS__)
+    const double bytesPerPixel = 25.0 * 9.0 / 8.0;
+#else
+    const double bytesPerPixel = 25.0;
+#endif
+    CHECK(double(grown) <= bytesPerPixel * pixels + (64 << 20));
   }
   // Far-away vertices: the whole image, nothing overflows.
   settings.Width = settings.Height = 512;
