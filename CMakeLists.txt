@@ -47,6 +47,9 @@ endif()
 set(BUILD_SHARED_LIBS ON)
 
 find_package(OpenMesh REQUIRED)
+
+# Tests that open a window run under scripts/xvfb-test.sh (a virtual X server per test).
+set(SCANSHADE_XVFB_TEST "${CMAKE_CURRENT_SOURCE_DIR}/scripts/xvfb-test.sh")
 find_path(GLM_INCLUDE_DIR glm/glm.hpp REQUIRED)
 
 # The VTK-free core (GLM only): illumination model, clipping, scanline rasterizer.

@@ -30,7 +30,7 @@ set_tests_properties(ParaView.AutoLoad PROPERTIES
 
 if(SCANSHADE_XVFB_RUN)
   add_test(NAME ParaView.RenderView
-    COMMAND "${SCANSHADE_XVFB_RUN}" -a -s "-screen 0 1280x1024x24"
+    COMMAND "${SCANSHADE_XVFB_TEST}" -s "-screen 0 1280x1024x24"
             "${SCANSHADE_PVBATCH}" "${scripts}/TestRenderView.py" "${plugin_file}"
             "$<TARGET_FILE:scanshade>"
             "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline/RenderViewScanlineSurface.png" "${out}")
@@ -38,7 +38,7 @@ if(SCANSHADE_XVFB_RUN)
 
   if(SCANSHADE_PARAVIEW)
     add_test(NAME ParaView.GUI
-      COMMAND "${SCANSHADE_XVFB_RUN}" -a -s "-screen 0 1280x800x24"
+      COMMAND "${SCANSHADE_XVFB_TEST}" -s "-screen 0 1280x800x24"
         sh "${CMAKE_CURRENT_SOURCE_DIR}/RunGui.sh" "${SCANSHADE_PARAVIEW}" "${SCANSHADE_PVPYTHON}"
         "${scripts}/GuiScript.py" "${scripts}/GrabScreen.py" "${SCANSHADE_PLUGIN_BUILD_DIR}"
         "${out}/gui")

@@ -34,7 +34,7 @@ target_compile_definitions(AccuracyBenchmark PRIVATE
 
 # The full sweep, writing into the source tree's Results/ (committed).
 if(SCANSHADE_XVFB_RUN)
-  set(accuracy_launcher ${SCANSHADE_XVFB_RUN} -a -s "-screen 0 1280x1024x24")
+  set(accuracy_launcher ${SCANSHADE_XVFB_TEST} -s "-screen 0 1280x1024x24")
 endif()
 add_custom_target(accuracy-benchmark
   COMMAND ${accuracy_launcher} $<TARGET_FILE:AccuracyBenchmark>

@@ -17,7 +17,7 @@ endforeach()
 add_test(NAME Filters.ScanlineShade COMMAND TestScanlineShade)
 add_test(NAME Filters.ScanlinePolyDataMapper COMMAND TestScanlinePolyDataMapper)
 add_test(NAME Filters.ScanlinePolyDataMapperLiveWindow
-  COMMAND ${SCANSHADE_XVFB_RUN} -a $<TARGET_FILE:TestScanlinePolyDataMapper> --live)
+  COMMAND ${SCANSHADE_XVFB_TEST} $<TARGET_FILE:TestScanlinePolyDataMapper> --live)
 # Two xvfb-run -a started at once can pick the same display and one fails: tests that open a
 # window take the lock "xvfb" in turn.
 set_tests_properties(Filters.ScanlinePolyDataMapperLiveWindow PROPERTIES RESOURCE_LOCK xvfb)

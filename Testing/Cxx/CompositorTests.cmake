@@ -23,7 +23,7 @@ vtk_module_autoinit(
 find_program(SCANSHADE_XVFB_RUN xvfb-run)
 if (SCANSHADE_XVFB_RUN)
   add_test(NAME Compositor.DepthComposite
-    COMMAND "${SCANSHADE_XVFB_RUN}" -a $<TARGET_FILE:TestScanlineDepthCompositor>)
+    COMMAND "${SCANSHADE_XVFB_TEST}" $<TARGET_FILE:TestScanlineDepthCompositor>)
 else ()
   # No virtual X server available: rely on the ambient display.
   add_test(NAME Compositor.DepthComposite COMMAND TestScanlineDepthCompositor)
