@@ -364,17 +364,23 @@ void Renderer::BinTriangles(const Frame& f, RenderStats& stats)
           }
           glm::dvec2 low = window[0];
           glm::dvec2 high = window[0];
-          double area2 = 0.0;
-          for (int k = 0; k < corners; ++k)
+          for (int k = 1; k < corners; ++k)
           {
             low = glm::min(low, window[k]);
             high = glm::max(high, window[k]);
-            const glm::dvec2& next = window[(k + 1) % corners];
-            area2 += window[k].x * next.y - next.x * window[k].y;
           }
-          if (f.Settings->BackfaceCulling && !(area2 > 0.0))
+          if (f.Settings->BackfaceCulling)
           {
-            continue;
+            double area2 = 0.0; // shoelace: positive when counter-clockwise (front facing)
+            for (int k = 0; k < corners; ++k)
+            {
+              const glm::dvec2& next = window[k + 1 < corners ? k + 1 : 0];
+              area2 += window[k].x * next.y - next.x * window[k].y;
+            }
+            if (!(area2 > 0.0))
+            {
+              continue;
+            }
           }
           // Bounding box in pixel centres: a triangle that holds no centre is dropped here.
           const int rowBegin = FirstCentreAtOrAfter(low.y, 0, height);
@@ -425,13 +431,20 @@ void ScanIntoBuffers(
   {
     return; // zero area in the image: no pixel centre to cover
   }
-  // Screen-space barycentric weights as plane equations about corner 0.
-  const double inverseArea2 = 1.0 / area2;
+  // Screen-space barycentric weights as plane equations about corner 0, set up at the first
+  // span: most triangles of a fine mesh hold no pixel centre, and the division is then saved.
   const glm::dvec2& origin = rt.Window[0];
-  const double b1x = (rt.Window[2].y - origin.y) * inverseArea2;
-  const double b1y = -(rt.Window[2].x - origin.x) * inverseArea2;
-  const double b2x = -(rt.Window[1].y - origin.y) * inverseArea2;
-  const double b2y = (rt.Window[1].x - origin.x) * inverseArea2;
+  double b1x = 0.0, b1y = 0.0, b2x = 0.0, b2y = 0.0;
+  bool planes = false;
+  auto setUpPlanes = [&]()
+  {
+    const double inverseArea2 = 1.0 / area2;
+    b1x = (rt.Window[2].y - origin.y) * inverseArea2;
+    b1y = -(rt.Window[2].x - origin.x) * inverseArea2;
+    b2x = -(rt.Window[1].y - origin.y) * inverseArea2;
+    b2y = (rt.Window[1].x - origin.x) * inverseArea2;
+    planes = true;
+  };
   const float k0 = rt.Key[0], k10 = rt.Key[1] - rt.Key[0], k20 = rt.Key[2] - rt.Key[0];
   const float q1 = rt.Key[1], q2 = rt.Key[2];
   const glm::vec2 c0 = rt.Corner[0], c10 = rt.Corner[1] - c0, c20 = rt.Corner[2] - c0;
@@ -440,6 +453,10 @@ void ScanIntoBuffers(
   ScanTriangle(rt.Window, rowBegin, rowEnd, target.Width,
     [&](int row, int columnBegin, int columnEnd)
     {
+      if (!planes)
+      {
+        setUpPlanes();
+      }
       const double dy = row + 0.5 - origin.y;
       const double dx = columnBegin + 0.5 - origin.x;
       // Each pixel's weights are the span start plus k steps: no error accumulates along a span
@@ -550,14 +567,14 @@ namespace
 struct TriangleSetup
 {
   std::uint32_t Id = Renderer::kNoTriangle;
-  std::uint64_t Generation = 0; // the band shading that set this entry up
+  std::uint64_t Generation = 0;            // the band shading that set this entry up
   float Q1 = 1.0f, Q2 = 1.0f;              // 1/w at corners 1 and 2: perspective weights
   float Intensity = 0.0f;                  // flat
   float I0 = 0.0f, I10 = 0.0f, I20 = 0.0f; // Gouraud
   float IMin = 0.0f, IMax = 0.0f;
   glm::vec3 N0{ 0.0f }, N10{ 0.0f }, N20{ 0.0f }; // Phong normals, flipped when back-facing
   glm::vec3 P0{ 0.0f }, P10{ 0.0f }, P20{ 0.0f }; // Phong eye-relative positions
-  glm::vec3 Facet{ 0.0f };                        // Phong fallback for a cancelled normal
+  glm::vec3 Facet{ 0.0f };                        // flat shading's normal (and clipped facing)
   float Sign = 1.0f;                              // -1: back-facing under two-sided lighting
   BumpFrame Tangents{};                           // bump mapping: P_u, P_v of the triangle
   glm::vec2 T0{ 0.0f }, T10{ 0.0f }, T20{ 0.0f }; // bump mapping: texture coordinates
@@ -604,15 +621,33 @@ struct Renderer::Kernels
     s.Id = t;
     s.Q1 = static_cast<float>(1.0 / r.VertexClip[tri[1]].w);
     s.Q2 = static_cast<float>(1.0 / r.VertexClip[tri[2]].w);
-    // Two-sided lighting as VTK does it: a triangle facing away from the viewer (by its
-    // winding) is lit with its normals flipped. Decided per triangle, not per pixel, so
-    // interpolated normals near a silhouette are never flipped one pixel at a time.
-    const glm::vec3 centroid =
-      (r.VertexEyePosition[tri[0]] + r.VertexEyePosition[tri[1]] + r.VertexEyePosition[tri[2]]) /
-      3.0f;
-    s.Facet = f.WorldFacetNormal(tri);
-    const bool backFacing =
-      f.Settings->TwoSidedLighting && glm::dot(s.Facet, f.ViewVector(centroid)) < 0.0f;
+    // Two-sided lighting as VTK does it (gl_FrontFacing): a triangle wound clockwise in the
+    // image faces away and is lit with its normals flipped. Decided per triangle, not per
+    // pixel, so interpolated normals near a silhouette are never flipped one pixel at a time.
+    // A clipped triangle has no image of all its corners: there the facet normal against the
+    // view vector decides, which is the same test in 3D.
+    const bool flat = f.Settings->Mode == ShadingMode::Flat;
+    const bool clipped =
+      (r.VertexOutcode[tri[0]] | r.VertexOutcode[tri[1]] | r.VertexOutcode[tri[2]]) != 0;
+    const glm::vec3 centroid = flat || clipped
+      ? (r.VertexEyePosition[tri[0]] + r.VertexEyePosition[tri[1]] + r.VertexEyePosition[tri[2]]) /
+        3.0f
+      : glm::vec3(0.0f);
+    s.Facet = flat || clipped ? f.WorldFacetNormal(tri) : glm::vec3(0.0f); // Phong: on demand
+    bool backFacing = false;
+    if (f.Settings->TwoSidedLighting)
+    {
+      if (clipped)
+      {
+        backFacing = glm::dot(s.Facet, f.ViewVector(centroid)) < 0.0f;
+      }
+      else
+      {
+        const glm::dvec2 window[3] = { r.VertexWindow[tri[0]], r.VertexWindow[tri[1]],
+          r.VertexWindow[tri[2]] };
+        backFacing = SignedArea2(window) < 0.0;
+      }
+    }
     const float sign = backFacing ? -1.0f : 1.0f;
     s.Sign = sign;
     if (f.Bump)
@@ -749,7 +784,14 @@ struct Renderer::Kernels
         glm::vec3 n = s.N0 + w.x * s.N10 + w.y * s.N20;
         const float length2 = glm::dot(n, n);
         // Opposing vertex normals can cancel: fall back to the facet's own normal.
-        n = length2 > 1e-12f ? n * (1.0f / std::sqrt(length2)) : s.Facet;
+        if (length2 > 1e-12f)
+        {
+          n = n * (1.0f / std::sqrt(length2));
+        }
+        else // rare: only now is the facet normal worth computing
+        {
+          n = s.Sign * c.F->WorldFacetNormal(c.Mesh->Triangles[t]);
+        }
         if (Bump)
         {
           // Perturb the surface's own normal, then flip it for a back-facing triangle.
@@ -911,10 +953,9 @@ std::size_t Renderer::ShadeBand(const Frame& f, int band)
   {
     cache.resize(entries);
   }
-  const Kernels::Context context{ this, &f, f.Input->Mesh, cache.data(), entries - 1,
-    ++generation, f.Output->Intensity.data(),
-    f.Output->Depth.data(), f.Output->Mask.data(), f.Settings->Background,
-    f.Settings->ClampIntensity };
+  const Kernels::Context context{ this, &f, f.Input->Mesh, cache.data(), entries - 1, ++generation,
+    f.Output->Intensity.data(), f.Output->Depth.data(), f.Output->Mask.data(),
+    f.Settings->Background, f.Settings->ClampIntensity };
   const Kernels::RowShader shader = Kernels::Choose(f, f.Settings->GeneralKernel, nullptr);
   return shader(context, std::size_t(rowBegin) * width, std::size_t(rowEnd) * width);
 }
