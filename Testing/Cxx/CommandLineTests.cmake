@@ -20,16 +20,23 @@ set(cases
   "MissingBumpArray|render^^--bump-array^^height^^-o^^${out}/bump-array.png"
   "MissingBumpMap|render^^--bump-map^^${bad}/does-not-exist.png^^-o^^${out}/bump-map.png"
   "BumpMapWithoutTexCoords|render^^--input^^${bad}/no-tcoords.vtk^^--bump-map^^${PROJECT_SOURCE_DIR}/Data/BumpMaps/dimples.png^^-o^^${out}/no-tcoords.png")
-foreach(case IN LISTS cases)
-  string(REPLACE "|" ";" parts "${case}")
-  list(GET parts 0 name)
-  list(GET parts 1 arguments)
-  string(REGEX MATCH "-o\\^\\^[^^]+$" output_option "${arguments}")
-  string(REPLACE "-o^^" "" output "${output_option}")
-  add_test(NAME CommandLine.Rejects${name}
-    COMMAND "${CMAKE_COMMAND}" "-DSCANSHADE=$<TARGET_FILE:scanshade>" "-DARGS=${arguments}"
-      "-DOUTPUT=${output}" -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectRejected.cmake")
-endforeach()
+# One test per "Name|arguments joined with ^^" case; the file after -o must not appear.
+function(scanshade_add_rejection_tests label)
+  foreach(case IN LISTS ARGN)
+    string(REPLACE "|" ";" parts "${case}")
+    list(GET parts 0 name)
+    list(GET parts 1 arguments)
+    string(REGEX MATCH "-o\\^\\^[^^]+$" output_option "${arguments}")
+    string(REPLACE "-o^^" "" output "${output_option}")
+    add_test(NAME CommandLine.Rejects${name}
+      COMMAND "${CMAKE_COMMAND}" "-DSCANSHADE=$<TARGET_FILE:scanshade>" "-DARGS=${arguments}"
+        "-DOUTPUT=${output}" -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectRejected.cmake")
+    if(label)
+      set_tests_properties(CommandLine.Rejects${name} PROPERTIES LABELS "${label}")
+    endif()
+  endforeach()
+endfunction()
+scanshade_add_rejection_tests("" ${cases})
 
 add_test(NAME CommandLine.ThreadDeterminism
   COMMAND "${CMAKE_COMMAND}" "-DSCANSHADE=$<TARGET_FILE:scanshade>" "-DOUTPUT_DIR=${out}"
@@ -61,14 +68,4 @@ set(extreme_cases
   "CameraOnFocalPoint|render^^--camera-position^^0,0,5^^--focal-point^^0,0,5^^-o^^${out}/eye.png"
   "NaNCamera|render^^--camera-position^^nan,0,5^^-o^^${out}/nan-camera.png"
   "NaNBackground|render^^--background^^nan^^-o^^${out}/nan-background.png")
-foreach(case IN LISTS extreme_cases)
-  string(REPLACE "|" ";" parts "${case}")
-  list(GET parts 0 name)
-  list(GET parts 1 arguments)
-  string(REGEX MATCH "-o\\^\\^[^^]+$" output_option "${arguments}")
-  string(REPLACE "-o^^" "" output "${output_option}")
-  add_test(NAME CommandLine.Rejects${name}
-    COMMAND "${CMAKE_COMMAND}" "-DSCANSHADE=$<TARGET_FILE:scanshade>" "-DARGS=${arguments}"
-      "-DOUTPUT=${output}" -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectRejected.cmake")
-  set_tests_properties(CommandLine.Rejects${name} PROPERTIES LABELS "extreme")
-endforeach()
+scanshade_add_rejection_tests(extreme ${extreme_cases})
