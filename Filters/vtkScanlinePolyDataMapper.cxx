@@ -130,18 +130,10 @@ bool vtkScanlinePolyDataMapper::Render(vtkRenderer* renderer, vtkActor* actor, c
 {
   std::string error;
   vtkProperty* property = actor->GetProperty();
-  const int interpolation = property->GetInterpolation();
-  scanshade::MeshRequest request;
-  request.Normals = static_cast<scanshade::NormalsSource>(this->NormalsSource);
-  request.NeedsNormals = interpolation != VTK_FLAT;
-  request.FeatureAngle = this->FeatureAngle;
-  request.Splitting = this->Splitting;
-  request.RegionArray = this->RegionArrayName ? this->RegionArrayName : "";
-  request.BumpImage = this->BumpMap;
-  request.BumpImageTime = this->BumpMap ? this->BumpMap->GetMTime() : 0;
-  request.BumpPerPixel = interpolation != VTK_GOURAUD;
-  request.BumpArray = this->BumpArrayName ? this->BumpArrayName : "";
-  request.BumpScale = this->BumpScale;
+  const scanshade::ShadingMode mode = scanshade::ShadingModeFromVTK(property->GetInterpolation());
+  const scanshade::MeshRequest request =
+    scanshade::MakeMeshRequest(mode, this->NormalsSource, this->FeatureAngle, this->Splitting,
+      this->RegionArrayName, this->BumpMap, true, this->BumpArrayName, this->BumpScale);
   if (!this->Bridge->UpdateMesh(this->GetInputDataObject(0, 0), request, error))
   {
     vtkErrorMacro(<< error);
@@ -175,9 +167,7 @@ bool vtkScanlinePolyDataMapper::Render(vtkRenderer* renderer, vtkActor* actor, c
   scanshade::RenderSettings settings;
   settings.Width = size[0];
   settings.Height = size[1];
-  settings.Mode = interpolation == VTK_FLAT ? scanshade::ShadingMode::Flat
-    : interpolation == VTK_GOURAUD          ? scanshade::ShadingMode::Gouraud
-                                            : scanshade::ShadingMode::Phong;
+  settings.Mode = mode;
   settings.Interpolate = this->PerspectiveCorrect ? scanshade::Interpolation::PerspectiveCorrect
                                                   : scanshade::Interpolation::ScreenSpace;
   settings.ClampIntensity = this->ClampIntensity;

@@ -574,6 +574,31 @@ bool RenderBridge::UpdateMesh(vtkDataObject* input, const MeshRequest& request, 
   return true;
 }
 
+ShadingMode ShadingModeFromVTK(int interpolation)
+{
+  return interpolation == VTK_FLAT ? ShadingMode::Flat
+    : interpolation == VTK_GOURAUD ? ShadingMode::Gouraud
+                                   : ShadingMode::Phong;
+}
+
+MeshRequest MakeMeshRequest(ShadingMode mode, int normalsSource, double featureAngle,
+  bool splitting, const char* regionArray, vtkImageData* bumpImage, bool perPixelBump,
+  const char* bumpArray, double bumpScale)
+{
+  MeshRequest request;
+  request.Normals = static_cast<NormalsSource>(normalsSource);
+  request.NeedsNormals = mode != ShadingMode::Flat;
+  request.FeatureAngle = featureAngle;
+  request.Splitting = splitting;
+  request.RegionArray = regionArray ? regionArray : "";
+  request.BumpImage = bumpImage;
+  request.BumpImageTime = bumpImage ? bumpImage->GetMTime() : 0;
+  request.BumpPerPixel = perPixelBump && mode != ShadingMode::Gouraud;
+  request.BumpArray = bumpArray ? bumpArray : "";
+  request.BumpScale = bumpScale;
+  return request;
+}
+
 void GetStageMilliseconds(const RenderStats& stats, double milliseconds[4])
 {
   milliseconds[0] = stats.SetupMs;

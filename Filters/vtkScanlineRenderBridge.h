@@ -100,6 +100,16 @@ void ResetCamera(vtkCamera* camera, const double bounds[6], double aspect);
 /// Ia * ka with Ia the luminance of the renderer's ambient colour.
 Material ConvertProperty(vtkProperty* property, const double rendererAmbient[3]);
 
+/// The shading mode for vtkProperty's interpolation constant (VTK_PBR is shaded as Phong).
+ShadingMode ShadingModeFromVTK(int interpolation);
+
+/// The mesh a render needs, from the options vtkScanlineShade and the mapper share: no point
+/// normals for flat shading; a bump image per pixel (or per facet) unless shading is Gouraud
+/// or perPixelBump is off. Null names mean none.
+MeshRequest MakeMeshRequest(ShadingMode mode, int normalsSource, double featureAngle,
+  bool splitting, const char* regionArray, vtkImageData* bumpImage, bool perPixelBump,
+  const char* bumpArray, double bumpScale);
+
 /// Setup, binning, rasterization and shading milliseconds of a render, in that order.
 void GetStageMilliseconds(const RenderStats& stats, double milliseconds[4]);
 

@@ -121,17 +121,10 @@ int vtkScanlineShade::RequestData(
 bool vtkScanlineShade::Render(vtkDataObject* input, vtkImageData* bumpMap, vtkImageData* output)
 {
   std::string error;
-  scanshade::MeshRequest request;
-  request.Normals = static_cast<scanshade::NormalsSource>(this->NormalsSource);
-  request.NeedsNormals = this->ShadingMode != VTK_FLAT;
-  request.FeatureAngle = this->FeatureAngle;
-  request.Splitting = this->Splitting;
-  request.RegionArray = this->RegionArrayName ? this->RegionArrayName : "";
-  request.BumpImage = bumpMap;
-  request.BumpImageTime = bumpMap ? bumpMap->GetMTime() : 0;
-  request.BumpPerPixel = this->BumpPerPixel && this->ShadingMode != VTK_GOURAUD;
-  request.BumpArray = this->BumpArrayName ? this->BumpArrayName : "";
-  request.BumpScale = this->BumpScale;
+  const scanshade::ShadingMode mode = scanshade::ShadingModeFromVTK(this->ShadingMode);
+  const scanshade::MeshRequest request =
+    scanshade::MakeMeshRequest(mode, this->NormalsSource, this->FeatureAngle, this->Splitting,
+      this->RegionArrayName, bumpMap, this->BumpPerPixel, this->BumpArrayName, this->BumpScale);
   if (!this->Bridge->UpdateMesh(input, request, error))
   {
     vtkErrorMacro(<< error);
@@ -170,7 +163,7 @@ bool vtkScanlineShade::Render(vtkDataObject* input, vtkImageData* bumpMap, vtkIm
   scanshade::RenderSettings settings;
   settings.Width = this->ImageSize[0];
   settings.Height = this->ImageSize[1];
-  settings.Mode = static_cast<scanshade::ShadingMode>(this->ShadingMode);
+  settings.Mode = mode;
   settings.Interpolate = this->PerspectiveCorrect ? scanshade::Interpolation::PerspectiveCorrect
                                                   : scanshade::Interpolation::ScreenSpace;
   settings.ClampIntensity = this->ClampIntensity;
