@@ -55,12 +55,6 @@ bool IlluminationModel::UsesAttenuation() const
     [](const PreparedLight& light) { return light.attenuated || light.spot; });
 }
 
-bool IlluminationModel::HasPositionalLight() const
-{
-  return std::any_of(this->Lights.begin(), this->Lights.end(),
-    [](const PreparedLight& light) { return light.positional; });
-}
-
 std::vector<std::string> IlluminationModel::Terms() const
 {
   std::vector<std::string> terms;

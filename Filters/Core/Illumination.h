@@ -105,9 +105,7 @@ public:
 
   bool UsesSpecular() const { return this->Specular > 0.0f && !this->Lights.empty(); }
   bool UsesAttenuation() const;
-  bool HasPositionalLight() const;
   const std::vector<PreparedLight>& GetLights() const { return this->Lights; }
-  std::size_t GetNumberOfLights() const { return this->Lights.size(); }
   /// The model terms this scene uses, e.g. {"ambient","diffuse","specular","attenuation"}.
   std::vector<std::string> Terms() const;
 

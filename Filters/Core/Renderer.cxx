@@ -678,7 +678,6 @@ struct Renderer::Kernels
         break;
       case ShadingMode::Gouraud:
       {
-        s.Facet *= sign;
         // Front-facing corners were lit once per vertex; a back-facing triangle relights its
         // corners with flipped normals.
         float corner[3];
@@ -695,7 +694,6 @@ struct Renderer::Kernels
         break;
       }
       case ShadingMode::Phong:
-        s.Facet *= sign;
         s.N0 = sign * r.VertexNormal[tri[0]];
         s.N10 = sign * r.VertexNormal[tri[1]] - s.N0;
         s.N20 = sign * r.VertexNormal[tri[2]] - s.N0;
