@@ -51,6 +51,13 @@ glm::dvec2 ToWindow(const glm::dvec4& clip, int width, int height)
   return { (clip.x * inverseW * 0.5 + 0.5) * width, (clip.y * inverseW * 0.5 + 0.5) * height };
 }
 
+/// The z-test's nearness key of a clip-space vertex: 1/w under perspective (linear in the
+/// image), -depth under parallel projection; larger is nearer. Computed once per vertex.
+float NearnessKey(bool parallel, double w, double depth)
+{
+  return static_cast<float>(parallel ? -depth : 1.0 / w);
+}
+
 /// Clamps a weight to [0, high]; NaN (from a degenerate setup) becomes 0.
 float ClampWeight(float weight, float high)
 {
@@ -249,6 +256,7 @@ void Renderer::SetUpVertices(const Frame& f)
   this->VertexClip.resize(count);
   this->VertexWindow.resize(count);
   this->VertexDepth.resize(count);
+  this->VertexKey.resize(count);
   this->VertexOutcode.resize(count);
   this->VertexEyePosition.resize(count);
   this->VertexNormal.resize(f.Normals ? count : 0);
@@ -272,6 +280,11 @@ void Renderer::SetUpVertices(const Frame& f)
         this->VertexOutcode[i] = static_cast<unsigned char>(DepthOutcode(clip));
         this->VertexWindow[i] = ToWindow(clip, width, height);
         this->VertexDepth[i] = static_cast<float>(glm::dot(eyeRelative, camera.ViewDirection));
+        // Only vertices between the near and far planes are ever keyed (the others belong to
+        // clipped triangles, keyed per clipped corner); their w >= near > 0.
+        this->VertexKey[i] = this->VertexOutcode[i] == 0
+          ? NearnessKey(camera.Parallel, clip.w, this->VertexDepth[i])
+          : 0.0f;
         this->VertexEyePosition[i] = glm::vec3(eyeRelative);
         if (f.Normals)
         {
@@ -517,9 +530,6 @@ void Renderer::RasterizeBand(const Frame& f, int band)
     this->PixelWeights.data(), perspective,
     f.Settings->Interpolate == Interpolation::PerspectiveCorrect };
   const TriangleMesh& mesh = *f.Input->Mesh;
-  // The nearness key of a clip-space vertex of eye depth d.
-  auto keyOf = [perspective](double w, double depth)
-  { return static_cast<float>(perspective ? 1.0 / w : -depth); };
 
   for (std::size_t chunk = 0; chunk < f.Chunks; ++chunk)
   {
@@ -533,7 +543,7 @@ void Renderer::RasterizeBand(const Frame& f, int band)
         for (int k = 0; k < 3; ++k)
         {
           rt.Window[k] = this->VertexWindow[tri[k]];
-          rt.Key[k] = keyOf(this->VertexClip[tri[k]].w, this->VertexDepth[tri[k]]);
+          rt.Key[k] = this->VertexKey[tri[k]];
         }
         rt.Clipped = false;
         ScanIntoBuffers(rt, t, rowBegin, rowEnd, target);
@@ -550,7 +560,7 @@ void Renderer::RasterizeBand(const Frame& f, int band)
         for (int c = 0; c < 3; ++c)
         {
           rt.Window[c] = ToWindow(fan[c]->Clip, width, height);
-          rt.Key[c] = keyOf(fan[c]->Clip.w, fan[c]->Depth);
+          rt.Key[c] = NearnessKey(!perspective, fan[c]->Clip.w, fan[c]->Depth);
           rt.Corner[c] = glm::vec2(fan[c]->Barycentric);
         }
         ScanIntoBuffers(rt, t, rowBegin, rowEnd, target);
@@ -619,8 +629,9 @@ struct Renderer::Kernels
     const Frame& f = *c.F;
     const glm::u32vec3& tri = c.Mesh->Triangles[t];
     s.Id = t;
-    s.Q1 = static_cast<float>(1.0 / r.VertexClip[tri[1]].w);
-    s.Q2 = static_cast<float>(1.0 / r.VertexClip[tri[2]].w);
+    // 1/w at corners 1 and 2 (used only under perspective, where it is the nearness key).
+    s.Q1 = r.VertexKey[tri[1]];
+    s.Q2 = r.VertexKey[tri[2]];
     // Two-sided lighting as VTK does it (gl_FrontFacing): a triangle wound clockwise in the
     // image faces away and is lit with its normals flipped. Decided per triangle, not per
     // pixel, so interpolated normals near a silhouette are never flipped one pixel at a time.

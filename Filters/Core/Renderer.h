@@ -135,6 +135,7 @@ private:
   std::vector<glm::dvec4> VertexClip;
   std::vector<glm::dvec2> VertexWindow;
   std::vector<float> VertexDepth;
+  std::vector<float> VertexKey; // nearness: 1/w, or -depth under parallel projection
   std::vector<unsigned char> VertexOutcode;
   std::vector<glm::vec3> VertexEyePosition; // eye-relative world coordinates
   std::vector<glm::vec3> VertexNormal;      // world, unit
