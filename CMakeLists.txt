@@ -17,7 +17,11 @@ option(SCANSHADE_NATIVE "Tune for this CPU (-march=native); images stay bit-iden
 
 # Determinism (DESIGN.md §2): no fused multiply-add contraction, no fast-math,
 # so each pixel's arithmetic is fixed by the source and not by the compiler's mood.
-add_compile_options(-ffp-contract=off -fno-fast-math)
+# Neither of the next two changes a result: -fno-math-errno (sqrt sets no errno) and
+# -fno-trapping-math (no program here reads floating-point exception flags) only let the
+# compiler vectorise the span loops, whose square roots and comparisons it must otherwise
+# keep in branches.
+add_compile_options(-ffp-contract=off -fno-fast-math -fno-math-errno -fno-trapping-math)
 if(SCANSHADE_NATIVE)
   add_compile_options(-march=native)
 endif()

@@ -11,8 +11,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <string>
+#include <type_traits>
 #include <vector>
+
+// The per-pixel functions are forced inline: a call inside a span loop stops vectorisation.
+#if defined(__GNUC__) || defined(__clang__)
+#define SCANSHADE_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define SCANSHADE_ALWAYS_INLINE inline
+#endif
 
 namespace scanshade
 {
@@ -81,28 +91,49 @@ public:
   };
 
   /// Intensity at eye-relative point p with unit normal n and unit vector v towards the viewer.
-  float Evaluate(const glm::vec3& p, const glm::vec3& n, const glm::vec3& v) const
+  float Evaluate(const glm::vec3& p, const glm::vec3& n, const glm::vec3& v) const;
+
+  /// Calls body(positional, attenuated, spot, specular) with std::integral_constant<bool>
+  /// arguments that equal the light's kind and whether the scene has highlights: the way from
+  /// run-time flags to a LightTerm whose unused terms vanish at compile time.
+  template <class Body>
+  decltype(auto) DispatchLight(const PreparedLight& light, Body&& body) const
   {
-    float intensity = this->Ambient;
-    for (const PreparedLight& light : this->Lights)
-    {
-      intensity += this->LightTerm(
-        light, light.positional, light.attenuated, light.spot, this->Specular > 0.0f, p, n, v);
-    }
-    return intensity;
+    using Yes = std::true_type;
+    using No = std::false_type;
+    const bool specular = this->UsesSpecular();
+    if (!light.positional)
+      return specular ? body(No{}, No{}, No{}, Yes{}) : body(No{}, No{}, No{}, No{});
+    if (light.attenuated && light.spot)
+      return specular ? body(Yes{}, Yes{}, Yes{}, Yes{}) : body(Yes{}, Yes{}, Yes{}, No{});
+    if (light.attenuated)
+      return specular ? body(Yes{}, Yes{}, No{}, Yes{}) : body(Yes{}, Yes{}, No{}, No{});
+    if (light.spot)
+      return specular ? body(Yes{}, No{}, Yes{}, Yes{}) : body(Yes{}, No{}, Yes{}, No{});
+    return specular ? body(Yes{}, No{}, No{}, Yes{}) : body(Yes{}, No{}, No{}, No{});
   }
 
-  /// The same model for a scene of one light whose kind is known at compile time: the terms a
-  /// scene does not use vanish at compile time. The arithmetic is LightTerm's, operation for
-  /// operation, so the result is bit-identical to Evaluate's.
-  template <bool Positional, bool Attenuated, bool Specular>
-  float EvaluateOneLight(const glm::vec3& p, const glm::vec3& n, const glm::vec3& v) const
+  /// One light's Ii * att * [kd n.s + ks (v.r)^t] at eye-relative point p, unit normal n, unit
+  /// view vector v. The flags must equal the light's kind (DispatchLight); the body has no
+  /// data-dependent branch, so a loop of it over arrays of points vectorises and every lane
+  /// computes what the scalar call computes, bit for bit.
+  /// The surface's kd, ks and t, as LightTerm takes them.
+  struct SurfaceTerms
   {
-    const PreparedLight& light = this->Lights.front();
-    return this->Ambient +
-      this->LightTerm(light, Positional, Attenuated, light.spot, Specular, p, n, v);
+    float diffuse;
+    float specular;
+    float shininess;
+  };
+  template <bool Positional, bool Attenuated, bool Spot, bool Specular>
+  static float LightTerm(const PreparedLight& light, const SurfaceTerms& surface,
+    const glm::vec3& p, const glm::vec3& n, const glm::vec3& v);
+
+  SurfaceTerms GetSurfaceTerms() const
+  {
+    return { this->Diffuse, this->Specular, this->Shininess };
   }
 
+  float GetAmbient() const { return this->Ambient; }
   bool UsesSpecular() const { return this->Specular > 0.0f && !this->Lights.empty(); }
   bool UsesAttenuation() const;
   const std::vector<PreparedLight>& GetLights() const { return this->Lights; }
@@ -110,11 +141,6 @@ public:
   std::vector<std::string> Terms() const;
 
 private:
-  // One light's Ii * att * [kd n.s + ks (v.r)^t]; the flags equal the light's own (or are known
-  // constants equal to them), so branches taken never change the arithmetic.
-  inline float LightTerm(const PreparedLight& light, bool positional, bool attenuated, bool spot,
-    bool specular, const glm::vec3& p, const glm::vec3& n, const glm::vec3& v) const;
-
   float Ambient = 0.0f;
   float Diffuse = 0.0f;
   float Specular = 0.0f;
@@ -122,58 +148,139 @@ private:
   std::vector<PreparedLight> Lights;
 };
 
-/// (v.r)^t for v.r in [0,1]: 0^0 = 1 by definition, pow underflows to 0 for huge t (never NaN),
-/// and no pow is spent where v.r = 0.
-inline float SpecularFactor(float vr, float shininess)
+namespace detail
 {
-  if (shininess == 0.0f)
-  {
-    return 1.0f;
-  }
-  return vr > 0.0f ? std::pow(vr, shininess) : 0.0f;
+SCANSHADE_ALWAYS_INLINE std::uint32_t FloatBits(float x)
+{
+  std::uint32_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  return bits;
 }
 
-float IlluminationModel::LightTerm(const PreparedLight& light, bool positional, bool attenuated,
-  bool spot, bool specular, const glm::vec3& p, const glm::vec3& n, const glm::vec3& v) const
+SCANSHADE_ALWAYS_INLINE float BitsFloat(std::uint32_t bits)
+{
+  float x;
+  std::memcpy(&x, &bits, sizeof x);
+  return x;
+}
+
+/// log2 x for x in (0, ~1]: exponent plus log2 of the mantissa m in [sqrt(1/2), sqrt(2)) from
+/// (2 / ln 2) atanh(z), z = (m - 1) / (m + 1), |z| <= 0.1716, to z^9 (the next term is below
+/// 3e-9 relative). m - 1 is exact, so log2 stays accurate relative to itself near x = 1, where
+/// a large shininess magnifies it. Subnormal x are scaled by 2^24 first.
+SCANSHADE_ALWAYS_INLINE float Log2Unit(float x)
+{
+  const bool subnormal = x < 1.17549435e-38f;
+  const std::uint32_t bits = FloatBits(subnormal ? x * 16777216.0f : x);
+  const int biased = static_cast<int>((bits >> 23) & 0xffu);
+  const float mantissa = BitsFloat((bits & 0x007fffffu) | 0x3f800000u); // [1, 2)
+  const bool high = mantissa > 1.41421356f;
+  const float m = high ? mantissa * 0.5f : mantissa;
+  const int exponent = biased - 127 - (subnormal ? 24 : 0) + (high ? 1 : 0);
+  const float z = (m - 1.0f) / (m + 1.0f);
+  const float z2 = z * z;
+  const float series = z *
+    (2.88539008f +
+      z2 * (0.961796694f + z2 * (0.577078016f + z2 * (0.412198583f + z2 * 0.320598898f))));
+  return static_cast<float>(exponent) + series;
+}
+
+/// 2^y for y <= ~0: 2^i * 2^f with i = y rounded to nearest, |f| <= 1/2, 2^f = e^(f ln 2) by
+/// its Taylor series to f^7 (next term below 6e-9). Results below 2^-125 flush to 0; y = 0
+/// gives 1 exactly. NaN gives 0.
+SCANSHADE_ALWAYS_INLINE float Exp2NonPositive(float y)
+{
+  const float clamped = y > -126.0f ? y : -126.0f;
+  const int i = static_cast<int>(clamped - 0.5f);  // truncation of a negative: round to nearest
+  const float f = clamped - static_cast<float>(i); // exact
+  const float p = 1.0f +
+    f *
+      (0.693147181f +
+        f *
+          (0.240226507f +
+            f *
+              (0.0555041087f +
+                f *
+                  (0.00961812911f +
+                    f * (0.00133335581f + f * (1.54035304e-4f + f * 1.52527338e-5f))))));
+  // Scale by 2^i in the exponent field (unsigned: wraps as intended, never undefined).
+  const float scaled = BitsFloat(FloatBits(p) + (static_cast<std::uint32_t>(i) << 23));
+  return y > -125.0f ? scaled : 0.0f;
+}
+} // namespace detail
+
+/// x^t for x in [0, 1] and t >= 0, as exp2(t log2 x) in float with a relative error of a few
+/// 1e-7 where the result is not negligible: 0^0 = 1 by definition, x^0 = 1, 1^t = 1 exactly,
+/// huge t underflows to 0 (never NaN). Built from +, *, / and exponent-field operations only,
+/// unlike std::pow, so a loop of it vectorises, and each lane's result is the scalar result.
+SCANSHADE_ALWAYS_INLINE float PowUnit(float x, float t)
+{
+  // For x > 0 and t = 0 the product is 0 (log2 x is finite) and 2^0 = 1 exactly.
+  const float power = detail::Exp2NonPositive(t * detail::Log2Unit(x));
+  const float powerOfZero = t == 0.0f ? 1.0f : 0.0f; // a value, not a mask: keeps it vectorisable
+  return x > 0.0f ? power : powerOfZero;
+}
+
+template <bool Positional, bool Attenuated, bool Spot, bool Specular>
+SCANSHADE_ALWAYS_INLINE float IlluminationModel::LightTerm(const PreparedLight& light,
+  const SurfaceTerms& surface, const glm::vec3& p, const glm::vec3& n, const glm::vec3& v)
 {
   glm::vec3 s = light.towardsLight;
   float attenuation = 1.0f;
-  if (positional)
+  bool lit = true;
+  if (Positional)
   {
     const glm::vec3 toLight = light.position - p;
     const float d = std::sqrt(glm::dot(toLight, toLight));
     // A light exactly on the surface has no direction: take the normal (full diffuse), the
     // limit of the model as the light approaches along the normal.
     // One division and three products: cheaper than three divisions, per pixel and light.
-    s = d > 0.0f ? toLight * (1.0f / d) : n;
-    if (attenuated)
+    const float inverseD = 1.0f / d;
+    const bool away = d > 0.0f;
+    s = glm::vec3(away ? toLight.x * inverseD : n.x, away ? toLight.y * inverseD : n.y,
+      away ? toLight.z * inverseD : n.z);
+    if (Attenuated)
     {
       const float denominator = light.a0 + d * (light.a1 + d * light.a2);
-      attenuation = 1.0f / std::max(denominator, static_cast<float>(kMinAttenuationDenominator));
+      const float floor = static_cast<float>(kMinAttenuationDenominator);
+      attenuation = 1.0f / (denominator > floor ? denominator : floor);
     }
-    if (spot)
+    if (Spot)
     {
       const float spotCos = -glm::dot(s, light.spotAxis);
-      if (spotCos < light.spotCosCutoff)
-      {
-        return 0.0f;
-      }
-      attenuation *= std::pow(spotCos, light.spotExponent);
+      lit = spotCos >= light.spotCosCutoff;
+      attenuation *= PowUnit(spotCos < 1.0f ? spotCos : 1.0f, light.spotExponent);
     }
   }
   const float ns = glm::dot(n, s);
-  if (!(ns > 0.0f))
-  {
-    return 0.0f; // no diffuse and no highlight through the back of the surface
-  }
-  float term = this->Diffuse * ns;
-  if (specular)
+  lit = lit && ns > 0.0f; // no diffuse and no highlight through the back of the surface
+  float term = surface.diffuse * ns;
+  if (Specular)
   {
     const glm::vec3 r = (2.0f * ns) * n - s;
-    const float vr = std::min(std::max(glm::dot(v, r), 0.0f), 1.0f);
-    term += this->Specular * SpecularFactor(vr, this->Shininess);
+    const float vr = glm::dot(v, r);
+    const float clamped = vr > 0.0f ? (vr < 1.0f ? vr : 1.0f) : 0.0f;
+    term += surface.specular * PowUnit(clamped, surface.shininess);
   }
-  return light.intensity * (attenuation * term);
+  // Computed whatever lit says, then selected: a load under a condition would keep a branch.
+  const float value = light.intensity * (attenuation * term);
+  return lit ? value : 0.0f;
+}
+
+inline float IlluminationModel::Evaluate(
+  const glm::vec3& p, const glm::vec3& n, const glm::vec3& v) const
+{
+  float intensity = this->Ambient;
+  for (const PreparedLight& light : this->Lights)
+  {
+    intensity += this->DispatchLight(light,
+      [&](auto positional, auto attenuated, auto spot, auto specular)
+      {
+        return LightTerm<positional(), attenuated(), spot(), specular()>(
+          light, this->GetSurfaceTerms(), p, n, v);
+      });
+  }
+  return intensity;
 }
 
 } // namespace scanshade

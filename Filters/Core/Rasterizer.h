@@ -40,30 +40,6 @@ inline int FirstCentreAtOrAfter(double coordinate, int lowest, int highest)
   return truncated < v ? truncated + 1 : truncated;
 }
 
-namespace detail
-{
-struct ScanEdge
-{
-  double XLow;
-  double YLow;
-  double Slope; // dx/dy
-  int RowBegin;
-  int RowEnd;
-
-  ScanEdge(const glm::dvec2& a, const glm::dvec2& b, int rowLimitBegin, int rowLimitEnd)
-  {
-    const glm::dvec2& low = a.y <= b.y ? a : b;
-    const glm::dvec2& high = a.y <= b.y ? b : a;
-    this->XLow = low.x;
-    this->YLow = low.y;
-    this->RowBegin = FirstCentreAtOrAfter(low.y, rowLimitBegin, rowLimitEnd);
-    this->RowEnd = FirstCentreAtOrAfter(high.y, rowLimitBegin, rowLimitEnd);
-    this->Slope = high.y > low.y ? (high.x - low.x) / (high.y - low.y) : 0.0;
-  }
-  double XAt(double y) const { return this->XLow + (y - this->YLow) * this->Slope; }
-};
-} // namespace detail
-
 /// Twice the signed area of a window-space triangle: positive when counter-clockwise (front
 /// facing in VTK's and OpenGL's convention, y up).
 inline double SignedArea2(const glm::dvec2 v[3])
@@ -74,6 +50,11 @@ inline double SignedArea2(const glm::dvec2 v[3])
 /// Calls span(row, columnBegin, columnEnd) for every non-empty span of the triangle within rows
 /// [rowBegin, rowEnd) and columns [0, width), bottom row first. Zero-area and non-finite
 /// triangles produce nothing.
+///
+/// Each edge is evaluated from its lower end as x = xLow + (y - yLow) * slope; the long edge
+/// (bottom to top) bounds one side of every span, the lower and upper short edges the other.
+/// Row ranges come from the three corners' first rows, and a slope is only divided out when
+/// its edge has rows here: most triangles of a fine mesh have one short edge without rows.
 template <class SpanFunction>
 void ScanTriangle(const glm::dvec2 v[3], int rowBegin, int rowEnd, int width, SpanFunction&& span)
 {
@@ -82,7 +63,7 @@ void ScanTriangle(const glm::dvec2 v[3], int rowBegin, int rowEnd, int width, Sp
   {
     return;
   }
-  // Sort by y: bottom, middle, top.
+  // Sort by y: bottom, middle, top (ties keep input order).
   int order[3] = { 0, 1, 2 };
   if (v[order[1]].y < v[order[0]].y)
     std::swap(order[0], order[1]);
@@ -94,22 +75,30 @@ void ScanTriangle(const glm::dvec2 v[3], int rowBegin, int rowEnd, int width, Sp
   const glm::dvec2& middle = v[order[1]];
   const glm::dvec2& top = v[order[2]];
 
-  const detail::ScanEdge longEdge(bottom, top, rowBegin, rowEnd);
-  const detail::ScanEdge lowerEdge(bottom, middle, rowBegin, rowEnd);
-  const detail::ScanEdge upperEdge(middle, top, rowBegin, rowEnd);
+  // An edge is active on rows [first row of its lower end, first row of its upper end).
+  const int rowBottom = FirstCentreAtOrAfter(bottom.y, rowBegin, rowEnd);
+  const int rowMiddle = FirstCentreAtOrAfter(middle.y, rowBegin, rowEnd);
+  const int rowTop = FirstCentreAtOrAfter(top.y, rowBegin, rowEnd);
+  if (rowBottom >= rowTop)
+  {
+    return; // no row centre between bottom and top within these rows
+  }
+  auto slope = [](const glm::dvec2& low, const glm::dvec2& high)
+  { return high.y > low.y ? (high.x - low.x) / (high.y - low.y) : 0.0; };
+  const double longSlope = slope(bottom, top);
   // The middle vertex lies left of the long edge when (top - bottom) x (middle - bottom) > 0;
   // then the two short edges bound the spans on the left.
   const double side =
     (top.x - bottom.x) * (middle.y - bottom.y) - (top.y - bottom.y) * (middle.x - bottom.x);
   const bool shortEdgesOnLeft = side > 0.0;
 
-  auto walk = [&](const detail::ScanEdge& shortEdge)
+  auto walk = [&](const glm::dvec2& shortLow, double shortSlope, int first, int last)
   {
-    for (int row = shortEdge.RowBegin; row < shortEdge.RowEnd; ++row)
+    for (int row = first; row < last; ++row)
     {
       const double y = row + 0.5;
-      const double xShort = shortEdge.XAt(y);
-      const double xLong = longEdge.XAt(y);
+      const double xShort = shortLow.x + (y - shortLow.y) * shortSlope;
+      const double xLong = bottom.x + (y - bottom.y) * longSlope;
       const double xLeft = shortEdgesOnLeft ? xShort : xLong;
       const double xRight = shortEdgesOnLeft ? xLong : xShort;
       const int columnBegin = FirstCentreAtOrAfter(xLeft, 0, width);
@@ -120,8 +109,14 @@ void ScanTriangle(const glm::dvec2 v[3], int rowBegin, int rowEnd, int width, Sp
       }
     }
   };
-  walk(lowerEdge);
-  walk(upperEdge);
+  if (rowBottom < rowMiddle)
+  {
+    walk(bottom, slope(bottom, middle), rowBottom, rowMiddle);
+  }
+  if (rowMiddle < rowTop)
+  {
+    walk(middle, slope(middle, top), rowMiddle, rowTop);
+  }
 }
 
 } // namespace scanshade

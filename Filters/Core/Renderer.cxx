@@ -190,6 +190,16 @@ bool Renderer::Render(
   this->PixelKey.resize(frame.GetNumberOfPixels());
   this->PixelTriangle.resize(frame.GetNumberOfPixels());
   this->PixelWeights.resize(frame.GetNumberOfPixels());
+  if (this->KeyWidth != settings.Width || this->KeyHeight != settings.Height)
+  {
+    // A new size: every key is cleared once here; later frames clear only what they touched.
+    std::fill(
+      this->PixelKey.begin(), this->PixelKey.end(), -std::numeric_limits<float>::infinity());
+    this->RowFirst.assign(settings.Height, settings.Width);
+    this->RowLast.assign(settings.Height, 0);
+    this->KeyWidth = settings.Width;
+    this->KeyHeight = settings.Height;
+  }
 
   RenderStats local;
   auto progress = [&settings](double fraction)
@@ -432,6 +442,8 @@ struct RasterTarget
   float* Key;
   std::uint32_t* Triangle;
   glm::vec2* Weights;
+  int* RowFirst; // the columns each row's spans covered, widened span by span
+  int* RowLast;
   bool Perspective;        // key = 1/w
   bool PerspectiveWeights; // attributes interpolated perspective-correctly
 };
@@ -478,34 +490,49 @@ void ScanIntoBuffers(
       const float b2Start = static_cast<float>(b2x * dx + b2y * dy);
       const float b1Step = static_cast<float>(b1x);
       const float b2Step = static_cast<float>(b2x);
+      target.RowFirst[row] = std::min(target.RowFirst[row], columnBegin);
+      target.RowLast[row] = std::max(target.RowLast[row], columnEnd);
       const std::size_t rowOffset = std::size_t(row) * target.Width;
       float* keyRow = target.Key + rowOffset;
       std::uint32_t* triangleRow = target.Triangle + rowOffset;
       glm::vec2* weightRow = target.Weights + rowOffset;
+      if (!rt.Clipped)
+      {
+        for (int column = columnBegin; column < columnEnd; ++column)
+        {
+          const float k = static_cast<float>(column - columnBegin);
+          const float b1 = b1Start + k * b1Step;
+          const float b2 = b2Start + k * b2Step;
+          const float key = k0 + b1 * k10 + b2 * k20;
+          if (key > keyRow[column]) // strictly nearer: on a tie the first cell drawn stays
+          {
+            keyRow[column] = key;
+            triangleRow[column] = stored;
+            weightRow[column] = glm::vec2(b1, b2);
+          }
+        }
+        return;
+      }
       for (int column = columnBegin; column < columnEnd; ++column)
       {
         const float k = static_cast<float>(column - columnBegin);
         const float b1 = b1Start + k * b1Step;
         const float b2 = b2Start + k * b2Step;
         const float key = k0 + b1 * k10 + b2 * k20;
-        if (key > keyRow[column]) // strictly nearer: on a tie the first cell drawn stays
+        if (key > keyRow[column])
         {
           keyRow[column] = key;
           triangleRow[column] = stored;
+          // A clipped piece's weights are resolved now and mapped into the input triangle.
           glm::vec2 weights(b1, b2);
-          if (rt.Clipped)
+          if (target.Perspective && target.PerspectiveWeights)
           {
-            // Rare: resolve the piece's weights now and map them into the input triangle.
-            if (target.Perspective && target.PerspectiveWeights)
-            {
-              weights.x = b1 * q1 / key;
-              weights.y = b2 * q2 / key;
-            }
-            weights.x = ClampWeight(weights.x, 1.0f);
-            weights.y = ClampWeight(weights.y, 1.0f - weights.x);
-            weights = c0 + weights.x * c10 + weights.y * c20;
+            weights.x = b1 * q1 / key;
+            weights.y = b2 * q2 / key;
           }
-          weightRow[column] = weights;
+          weights.x = ClampWeight(weights.x, 1.0f);
+          weights.y = ClampWeight(weights.y, 1.0f - weights.x);
+          weightRow[column] = c0 + weights.x * c10 + weights.y * c20;
         }
       }
     });
@@ -519,15 +546,20 @@ void Renderer::RasterizeBand(const Frame& f, int band)
   const int height = f.Settings->Height;
   const int rowBegin = band * kBandHeight;
   const int rowEnd = std::min(height, rowBegin + kBandHeight);
-  const std::size_t pixelBegin = std::size_t(rowBegin) * width;
-  const std::size_t pixelEnd = std::size_t(rowEnd) * width;
-  // Only the key is cleared: a pixel whose key stays -inf is background, whatever its stale
-  // triangle and weights say.
-  std::fill(this->PixelKey.begin() + pixelBegin, this->PixelKey.begin() + pixelEnd,
-    -std::numeric_limits<float>::infinity());
+  // Only the keys the last frame touched are cleared: a pixel whose key stays -inf is
+  // background, whatever its stale triangle and weights say.
+  for (int row = rowBegin; row < rowEnd; ++row)
+  {
+    const auto rowStart = this->PixelKey.begin() + std::ptrdiff_t(row) * width;
+    std::fill(rowStart + this->RowFirst[row],
+      rowStart + std::max(this->RowLast[row], this->RowFirst[row]),
+      -std::numeric_limits<float>::infinity());
+    this->RowFirst[row] = width;
+    this->RowLast[row] = 0;
+  }
   const bool perspective = !f.Input->View.Parallel;
   const RasterTarget target{ width, this->PixelKey.data(), this->PixelTriangle.data(),
-    this->PixelWeights.data(), perspective,
+    this->PixelWeights.data(), this->RowFirst.data(), this->RowLast.data(), perspective,
     f.Settings->Interpolate == Interpolation::PerspectiveCorrect };
   const TriangleMesh& mesh = *f.Input->Mesh;
 
@@ -589,6 +621,38 @@ struct TriangleSetup
   BumpFrame Tangents{};                           // bump mapping: P_u, P_v of the triangle
   glm::vec2 T0{ 0.0f }, T10{ 0.0f }, T20{ 0.0f }; // bump mapping: texture coordinates
 };
+// One row's covered Phong pixels, structure of arrays so that lighting them vectorises: their
+// indices, interpolated normals (made unit in place), eye-relative positions, view vectors
+// and intensities. Per thread; grows to the widest row and stays.
+struct PixelBatch
+{
+  std::vector<float> Storage;
+  std::vector<std::size_t> Pixel;
+  float *Nx = nullptr, *Ny = nullptr, *Nz = nullptr;
+  float *Px = nullptr, *Py = nullptr, *Pz = nullptr;
+  float *Vx = nullptr, *Vy = nullptr, *Vz = nullptr;
+  float* Value = nullptr;
+  glm::vec3 ParallelView{ 0.0f };
+
+  void Reserve(std::size_t count)
+  {
+    if (this->Pixel.size() >= count)
+    {
+      return;
+    }
+    this->Pixel.resize(count);
+    this->Storage.resize(10 * count);
+    float* base = this->Storage.data();
+    float** fields[10] = { &this->Nx, &this->Ny, &this->Nz, &this->Px, &this->Py, &this->Pz,
+      &this->Vx, &this->Vy, &this->Vz, &this->Value };
+    for (float** field : fields)
+    {
+      *field = base;
+      base += count;
+    }
+  }
+};
+
 // The cache has a power-of-two number of entries, about twice the triangles binned to the band
 // (so nearly every visible triangle is set up once per band), within these bounds.
 constexpr std::size_t kMinSetupCache = 256;
@@ -614,6 +678,7 @@ struct Renderer::Kernels
     const Frame* F;
     const TriangleMesh* Mesh;
     TriangleSetup* Cache;
+    PixelBatch* Batch;
     std::size_t CacheMask;    // entries - 1
     std::uint64_t Generation; // entries of other bands (or frames) are stale
     float* Intensity;
@@ -715,134 +780,234 @@ struct Renderer::Kernels
     }
   }
 
+  // Background: no facet covers these pixels of the output.
+  static void FillBackground(const Context& c, std::size_t begin, std::size_t end)
+  {
+    std::fill(c.Intensity + begin, c.Intensity + end, c.Background);
+    std::fill(c.Depth + begin, c.Depth + end, std::numeric_limits<float>::infinity());
+    std::fill(c.Mask + begin, c.Mask + end, std::uint8_t(0));
+  }
+
+  // Phong's lighting over a row's covered pixels, gathered into the batch: normals made unit,
+  // view vectors, then each light's term added for all pixels at once. Every loop here is
+  // branch-free over plain float arrays, so the compiler vectorises it (SSE2 by default);
+  // lanes compute exactly what a scalar evaluation would, so images do not depend on it.
+  // Restrict-qualified parameters, not locals: GCC proves the arrays disjoint only so.
+  template <bool ParallelView, bool Specular>
+  static void NormaliseBatch(std::size_t count, float* __restrict nx, float* __restrict ny,
+    float* __restrict nz, const float* __restrict px, const float* __restrict py,
+    const float* __restrict pz, float* __restrict vx, float* __restrict vy, float* __restrict vz,
+    glm::vec3 parallelView)
+  {
+    for (std::size_t k = 0; k < count; ++k)
+    {
+      const float inverseLength = 1.0f / std::sqrt((nx[k] * nx[k] + ny[k] * ny[k]) + nz[k] * nz[k]);
+      nx[k] *= inverseLength;
+      ny[k] *= inverseLength;
+      nz[k] *= inverseLength;
+      // Under parallel projection the view vector is constant; without highlights unused.
+      if constexpr (!ParallelView && Specular)
+      {
+        const float length = std::sqrt((px[k] * px[k] + py[k] * py[k]) + pz[k] * pz[k]);
+        const float scale = -1.0f / length;
+        const float x = px[k] * scale, y = py[k] * scale, z = pz[k] * scale;
+        const bool away = length > 0.0f;
+        vx[k] = away ? x : parallelView.x;
+        vy[k] = away ? y : parallelView.y;
+        vz[k] = away ? z : parallelView.z;
+      }
+    }
+  }
+
+  template <bool ParallelView, bool Specular>
+  static void NormaliseBatch(PixelBatch& b, std::size_t count)
+  {
+    NormaliseBatch<ParallelView, Specular>(
+      count, b.Nx, b.Ny, b.Nz, b.Px, b.Py, b.Pz, b.Vx, b.Vy, b.Vz, b.ParallelView);
+  }
+
+  template <bool ParallelView, bool Positional, bool Attenuated, bool Spot, bool Specular>
+  static void AddLight(const IlluminationModel& model,
+    const IlluminationModel::PreparedLight& light, PixelBatch& b, std::size_t count)
+  {
+    const float* __restrict nx = b.Nx;
+    const float* __restrict ny = b.Ny;
+    const float* __restrict nz = b.Nz;
+    const float* __restrict px = b.Px;
+    const float* __restrict py = b.Py;
+    const float* __restrict pz = b.Pz;
+    const float* __restrict vx = b.Vx;
+    const float* __restrict vy = b.Vy;
+    const float* __restrict vz = b.Vz;
+    float* __restrict value = b.Value;
+    const glm::vec3 parallelView = b.ParallelView;
+    // Local copies: nothing written in the loop can alias them, so they stay in registers.
+    const IlluminationModel::PreparedLight local = light;
+    const IlluminationModel::SurfaceTerms surface = model.GetSurfaceTerms();
+    for (std::size_t k = 0; k < count; ++k)
+    {
+      const glm::vec3 n(nx[k], ny[k], nz[k]);
+      const glm::vec3 p(px[k], py[k], pz[k]);
+      const glm::vec3 v = ParallelView || !Specular ? parallelView : glm::vec3(vx[k], vy[k], vz[k]);
+      value[k] += IlluminationModel::LightTerm<Positional, Attenuated, Spot, Specular>(
+        local, surface, p, n, v);
+    }
+  }
+
+  template <bool ParallelView, Lighting Light, bool Specular>
+  static void LightBatch(const IlluminationModel& model, PixelBatch& b, std::size_t count)
+  {
+    std::fill(b.Value, b.Value + count, model.GetAmbient());
+    if (Light == Lighting::General)
+    {
+      NormaliseBatch<ParallelView, true>(b, count);
+      for (const auto& light : model.GetLights())
+      {
+        model.DispatchLight(light,
+          [&](auto positional, auto attenuated, auto spot, auto specular)
+          {
+            AddLight<ParallelView, positional(), attenuated(), spot(), specular()>(
+              model, light, b, count);
+          });
+      }
+      return;
+    }
+    NormaliseBatch<ParallelView, Specular>(b, count);
+    constexpr bool positional = Light != Lighting::Directional;
+    constexpr bool attenuated = Light == Lighting::Attenuated;
+    AddLight<ParallelView, positional, attenuated, false, Specular>(
+      model, model.GetLights().front(), b, count);
+  }
+
   template <ShadingMode Mode, bool Perspective, bool PerspectiveWeights, bool ParallelView,
     Lighting Light, bool Specular, bool Bump = false>
-  static std::size_t ShadeRows(const Context& c, std::size_t pixelBegin, std::size_t pixelEnd)
+  static std::size_t ShadeRows(const Context& c, int rowBegin, int rowEnd)
   {
+    // Phong without bumps gathers each row's covered pixels and lights them together.
+    constexpr bool batched = Mode == ShadingMode::Phong && !Bump;
     const Renderer& r = *c.Self;
     const IlluminationModel& model = c.F->Model;
     const glm::vec3 parallelView = c.F->ParallelViewVector;
+    const std::size_t width = std::size_t(c.F->Settings->Width);
+    PixelBatch& batch = *c.Batch;
     std::size_t shaded = 0;
-    for (std::size_t pixel = pixelBegin; pixel < pixelEnd; ++pixel)
+    for (int row = rowBegin; row < rowEnd; ++row)
     {
-      const float key = r.PixelKey[pixel];
-      if (key == -std::numeric_limits<float>::infinity())
+      const std::size_t rowOffset = std::size_t(row) * width;
+      // Only [first, last) of the row was scan-converted; the rest is background.
+      const std::size_t first = std::min<std::size_t>(r.RowFirst[row], width);
+      const std::size_t last = std::max<std::size_t>(r.RowLast[row], first);
+      FillBackground(c, rowOffset, rowOffset + first);
+      FillBackground(c, rowOffset + last, rowOffset + width);
+      std::size_t gathered = 0;
+      for (std::size_t pixel = rowOffset + first; pixel < rowOffset + last; ++pixel)
       {
-        // A run of background: filled in one go.
-        std::size_t end = pixel + 1;
-        while (end < pixelEnd && r.PixelKey[end] == -std::numeric_limits<float>::infinity())
+        const float key = r.PixelKey[pixel];
+        if (key == -std::numeric_limits<float>::infinity())
         {
-          ++end;
+          FillBackground(c, pixel, pixel + 1);
+          continue;
         }
-        std::fill(c.Intensity + pixel, c.Intensity + end, c.Background);
-        std::fill(c.Depth + pixel, c.Depth + end, std::numeric_limits<float>::infinity());
-        std::fill(c.Mask + pixel, c.Mask + end, std::uint8_t(0));
-        pixel = end - 1;
-        continue;
-      }
-      const std::uint32_t stored = r.PixelTriangle[pixel];
-      const std::uint32_t t = stored & ~kClippedBit;
-      TriangleSetup& s = c.Cache[t & c.CacheMask];
-      if (s.Id != t || s.Generation != c.Generation)
-      {
-        SetUp(c, t, s);
-        s.Generation = c.Generation;
-      }
-      glm::vec2 w = r.PixelWeights[pixel];
-      if (!(stored & kClippedBit))
-      {
-        if (Perspective && PerspectiveWeights)
+        const std::uint32_t stored = r.PixelTriangle[pixel];
+        const std::uint32_t t = stored & ~kClippedBit;
+        TriangleSetup& s = c.Cache[t & c.CacheMask];
+        if (s.Id != t || s.Generation != c.Generation)
         {
-          // Perspective-correct: screen weights divided by w, renormalised by the pixel's
-          // 1/w, which is its key.
-          w.x = w.x * s.Q1 / key;
-          w.y = w.y * s.Q2 / key;
+          SetUp(c, t, s);
+          s.Generation = c.Generation;
         }
-        w.x = ClampWeight(w.x, 1.0f);
-        w.y = ClampWeight(w.y, 1.0f - w.x);
-      }
-      // Depth straight from the key: clip w is the eye depth along the view direction (vtkCamera's
-      // and glm's projections), and the key is 1/w interpolated linearly in the image (or -depth
-      // under a parallel projection). Interpolating the input triangle's corner depths instead
-      // cancels catastrophically when a clipped-away corner is far behind the eye (a corner at
-      // depth -1e30 gave relative errors of 1e23) and gives NaN (inf - inf) once a corner's
-      // float depth overflows. A depth beyond float range is no depth: the pixel stays background.
-      const float depth = Perspective ? 1.0f / key : -key;
-      if (!(std::abs(depth) <= std::numeric_limits<float>::max()))
-      {
-        c.Intensity[pixel] = c.Background;
-        c.Mask[pixel] = 0;
-        c.Depth[pixel] = std::numeric_limits<float>::infinity();
-        continue;
-      }
-      c.Depth[pixel] = depth;
-      float value;
-      if (Mode == ShadingMode::Flat)
-      {
-        value = s.Intensity;
-      }
-      else if (Mode == ShadingMode::Gouraud)
-      {
-        // The lecture's I = I1 + a1 (I2 - I1) + a2 (I3 - I1); rounding may overshoot the
-        // corners by an ulp, so the result is held to their range.
-        value = s.I0 + w.x * s.I10 + w.y * s.I20;
-        value = std::min(std::max(value, s.IMin), s.IMax);
-      }
-      else
-      {
-        glm::vec3 n = s.N0 + w.x * s.N10 + w.y * s.N20;
-        const float length2 = glm::dot(n, n);
-        // Opposing vertex normals can cancel: fall back to the facet's own normal.
-        if (length2 > 1e-12f)
+        // Depth straight from the key: clip w is the eye depth along the view direction
+        // (vtkCamera's and glm's projections), and the key is 1/w interpolated linearly in the
+        // image (or -depth under a parallel projection). Interpolating the input triangle's
+        // corner depths instead cancels catastrophically when a clipped-away corner is far
+        // behind the eye (a corner at depth -1e30 gave relative errors of 1e23) and gives NaN
+        // (inf - inf) once a corner's float depth overflows. A depth beyond float range is no
+        // depth: the pixel stays background.
+        const float depth = Perspective ? 1.0f / key : -key;
+        if (!(std::abs(depth) <= std::numeric_limits<float>::max()))
         {
-          n = n * (1.0f / std::sqrt(length2));
+          FillBackground(c, pixel, pixel + 1);
+          continue;
         }
-        else // rare: only now is the facet normal worth computing
+        glm::vec2 w = r.PixelWeights[pixel];
+        if (!(stored & kClippedBit))
         {
-          n = s.Sign * c.F->WorldFacetNormal(c.Mesh->Triangles[t]);
+          if (Perspective && PerspectiveWeights)
+          {
+            // Perspective-correct: screen weights divided by w, renormalised by the pixel's
+            // 1/w, which is its key; depth is already 1/key.
+            w.x = w.x * s.Q1 * depth;
+            w.y = w.y * s.Q2 * depth;
+          }
+          w.x = ClampWeight(w.x, 1.0f);
+          w.y = ClampWeight(w.y, 1.0f - w.x);
         }
-        if (Bump)
+        c.Depth[pixel] = depth;
+        c.Mask[pixel] = 1;
+        ++shaded;
+        float value;
+        if (Mode == ShadingMode::Flat)
         {
+          value = s.Intensity;
+        }
+        else if (Mode == ShadingMode::Gouraud)
+        {
+          // The lecture's I = I1 + a1 (I2 - I1) + a2 (I3 - I1); rounding may overshoot the
+          // corners by an ulp, so the result is held to their range.
+          value = s.I0 + w.x * s.I10 + w.y * s.I20;
+          value = std::min(std::max(value, s.IMin), s.IMax);
+        }
+        else
+        {
+          glm::vec3 n = s.N0 + w.x * s.N10 + w.y * s.N20;
+          // Opposing vertex normals can cancel: fall back to the facet's own normal (rare:
+          // only now is it worth computing).
+          if (!(glm::dot(n, n) > 1e-12f))
+          {
+            n = s.Sign * c.F->WorldFacetNormal(c.Mesh->Triangles[t]);
+          }
+          const glm::vec3 p = s.P0 + w.x * s.P10 + w.y * s.P20;
+          if (batched)
+          {
+            batch.Pixel[gathered] = pixel;
+            batch.Nx[gathered] = n.x;
+            batch.Ny[gathered] = n.y;
+            batch.Nz[gathered] = n.z;
+            batch.Px[gathered] = p.x;
+            batch.Py[gathered] = p.y;
+            batch.Pz[gathered] = p.z;
+            ++gathered;
+            continue;
+          }
+          n = glm::normalize(n);
           // Perturb the surface's own normal, then flip it for a back-facing triangle.
           const glm::vec2 uv = s.T0 + w.x * s.T10 + w.y * s.T20;
           n = s.Sign *
             BumpNormal(*c.F->Input->Bump, s.Tangents, c.F->Input->BumpScale, uv, s.Sign * n);
+          glm::vec3 v = parallelView;
+          if (!ParallelView)
+          {
+            const float length = glm::length(p);
+            v = length > 0.0f ? p * (-1.0f / length) : parallelView;
+          }
+          value = model.Evaluate(p, n, v);
         }
-        const glm::vec3 p = s.P0 + w.x * s.P10 + w.y * s.P20;
-        glm::vec3 v = parallelView;
-        if (!ParallelView)
-        {
-          const float length = glm::length(p);
-          v = length > 0.0f ? p * (-1.0f / length) : parallelView;
-        }
-        switch (Light)
-        {
-          case Lighting::General:
-            value = model.Evaluate(p, n, v);
-            break;
-          case Lighting::Directional:
-            value = model.EvaluateOneLight<false, false, Specular>(p, n, v);
-            break;
-          case Lighting::Positional:
-            value = model.EvaluateOneLight<true, false, Specular>(p, n, v);
-            break;
-          case Lighting::Attenuated:
-            value = model.EvaluateOneLight<true, true, Specular>(p, n, v);
-            break;
-        }
+        c.Intensity[pixel] = c.Clamp ? std::min(std::max(value, 0.0f), 1.0f) : value;
       }
-      if (c.Clamp)
+      if (batched && gathered > 0)
       {
-        value = std::min(std::max(value, 0.0f), 1.0f);
+        LightBatch<ParallelView, Light, Specular>(model, batch, gathered);
+        for (std::size_t k = 0; k < gathered; ++k)
+        {
+          const float value = batch.Value[k];
+          c.Intensity[batch.Pixel[k]] = c.Clamp ? std::min(std::max(value, 0.0f), 1.0f) : value;
+        }
       }
-      c.Intensity[pixel] = value;
-      c.Mask[pixel] = 1;
-      ++shaded;
     }
     return shaded;
   }
 
-  using RowShader = std::size_t (*)(const Context&, std::size_t, std::size_t);
+  using RowShader = std::size_t (*)(const Context&, int, int);
 
   static void Append(std::string* name, const char* part)
   {
@@ -948,6 +1113,9 @@ std::size_t Renderer::ShadeBand(const Frame& f, int band)
   // enough, and no clearing either, as each band shading has a generation of its own.
   thread_local std::vector<TriangleSetup> cache;
   thread_local std::uint64_t generation = 0;
+  thread_local PixelBatch batch;
+  batch.Reserve(std::size_t(width));
+  batch.ParallelView = f.ParallelViewVector;
   std::size_t binned = 0;
   for (std::size_t chunk = 0; chunk < f.Chunks; ++chunk)
   {
@@ -962,11 +1130,11 @@ std::size_t Renderer::ShadeBand(const Frame& f, int band)
   {
     cache.resize(entries);
   }
-  const Kernels::Context context{ this, &f, f.Input->Mesh, cache.data(), entries - 1, ++generation,
-    f.Output->Intensity.data(), f.Output->Depth.data(), f.Output->Mask.data(),
+  const Kernels::Context context{ this, &f, f.Input->Mesh, cache.data(), &batch, entries - 1,
+    ++generation, f.Output->Intensity.data(), f.Output->Depth.data(), f.Output->Mask.data(),
     f.Settings->Background, f.Settings->ClampIntensity };
   const Kernels::RowShader shader = Kernels::Choose(f, f.Settings->GeneralKernel, nullptr);
-  return shader(context, std::size_t(rowBegin) * width, std::size_t(rowEnd) * width);
+  return shader(context, rowBegin, rowEnd);
 }
 
 } // namespace scanshade

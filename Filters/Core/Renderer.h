@@ -147,6 +147,12 @@ private:
   std::vector<float> PixelKey;
   std::vector<std::uint32_t> PixelTriangle;
   std::vector<glm::vec2> PixelWeights;
+  // Per row, the columns [RowFirst, RowLast) scan conversion touched this frame: outside them
+  // the keys are -inf, so the next frame clears only these and shading skips the rest.
+  std::vector<int> RowFirst;
+  std::vector<int> RowLast;
+  int KeyWidth = 0; // the image size the keys and row ranges describe
+  int KeyHeight = 0;
 
   // Bins[chunk][band]: triangle ids of a chunk of the input touching a band, in input order.
   std::vector<std::vector<std::vector<std::uint32_t>>> Bins;

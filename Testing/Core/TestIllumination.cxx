@@ -4,8 +4,11 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <limits>
+#include <vector>
 
 using namespace scanshade;
 
@@ -163,6 +166,62 @@ int main()
       MakeMaterial(0.1, 1.0, 0.5, 30.0), { Point({ 1, 1, 1 }, Attenuation::Lecture(1.0)) }, kEye);
     CHECK(full.Terms() ==
       (std::vector<std::string>{ "ambient", "diffuse", "specular", "attenuation" }));
+  }
+  // PowUnit, the vectorisable x^t of the highlight and the spot cone: exact where the model
+  // needs it exact, and within a few float roundings of std::pow (in double) elsewhere.
+  {
+    CHECK(PowUnit(0.0f, 0.0f) == 1.0f); // 0^0 = 1 by definition
+    CHECK(PowUnit(0.0f, 30.0f) == 0.0f);
+    CHECK(PowUnit(0.0f, 1e-3f) == 0.0f);
+    CHECK(PowUnit(0.37f, 0.0f) == 1.0f);
+    CHECK(PowUnit(1.0f, 1e6f) == 1.0f);
+    CHECK(PowUnit(1.0f, 3e38f) == 1.0f);
+    CHECK(PowUnit(0.5f, 1.0f) == 0.5f);
+    CHECK(PowUnit(0.5f, 10.0f) == 1.0f / 1024.0f);
+    CHECK(PowUnit(0.999f, 1e7f) == 0.0f); // underflows to 0, never NaN
+    CHECK(PowUnit(1e-40f, 0.5f) > 0.0f);  // subnormal bases are handled
+    CHECK(std::isnan(PowUnit(0.5f, 1.0f)) == false);
+    double worst = 0.0;
+    for (float t : { 0.25f, 1.0f, 5.0f, 30.0f, 128.0f, 1000.0f, 1e5f })
+    {
+      for (int i = 1; i <= 20000; ++i)
+      {
+        const float x = i == 20000 ? 1.0f : std::pow(float(i) / 20000.0f, 0.25f);
+        const double expected = std::pow(double(x), double(t));
+        const float actual = PowUnit(x, t);
+        CHECK(std::isfinite(actual) && actual >= 0.0f && actual <= 1.0f);
+        if (expected > 1e-30)
+        {
+          // The exponent t log2 x carries log2's relative error, magnified by |t log2 x|:
+          // for results above 1e-30 that is at most ~100, hence the bound.
+          const double relative = std::abs(actual - expected) / expected;
+          const double bound = 4e-7 * (1.0 + std::abs(double(t) * std::log2(double(x))));
+          CHECK(relative <= bound);
+          worst = std::max(worst, relative / bound);
+        }
+        else
+        {
+          CHECK(actual <= 1e-29f);
+        }
+      }
+    }
+    std::cout << "PowUnit: worst error " << worst << " of its bound\n";
+    // A loop of it (vectorised in this build) gives what each scalar call gives, bit for bit.
+    std::vector<float> x(1031), vectorised(x.size());
+    for (std::size_t i = 0; i < x.size(); ++i)
+    {
+      x[i] = float(i) / float(x.size() - 1);
+    }
+    const float t = 37.5f;
+    for (std::size_t i = 0; i < x.size(); ++i)
+    {
+      vectorised[i] = PowUnit(x[i], t);
+    }
+    for (std::size_t i = 0; i < x.size(); ++i)
+    {
+      volatile float xi = x[i]; // one call at a time
+      CHECK(PowUnit(xi, t) == vectorised[i]);
+    }
   }
   return coretest::Finish();
 }
