@@ -264,13 +264,9 @@ void Renderer::SetUpVertices(const Frame& f)
   const std::size_t count = mesh.Points.size();
   const bool gouraud = f.Settings->Mode == ShadingMode::Gouraud;
   this->VertexClip.resize(count);
-  this->VertexWindow.resize(count);
   this->VertexDepth.resize(count);
-  this->VertexKey.resize(count);
-  this->VertexOutcode.resize(count);
-  this->VertexEyePosition.resize(count);
-  this->VertexNormal.resize(f.Normals ? count : 0);
-  this->VertexIntensity.resize(gouraud ? count : 0);
+  this->VertexRaster.resize(count);
+  this->VertexShading.resize(count);
   const int width = f.Settings->Width;
   const int height = f.Settings->Height;
   const bool identityModel = f.Input->ModelMatrix == glm::dmat4(1.0); // the common case
@@ -286,26 +282,29 @@ void Renderer::SetUpVertices(const Frame& f)
         const glm::dvec3 world =
           identityModel ? mesh.Points[i] : glm::dvec3(f.Input->ModelMatrix * point);
         const glm::dvec3 eyeRelative = world - camera.Position;
-        this->VertexClip[i] = clip;
-        this->VertexOutcode[i] = static_cast<unsigned char>(DepthOutcode(clip));
-        this->VertexWindow[i] = ToWindow(clip, width, height);
-        this->VertexDepth[i] = static_cast<float>(glm::dot(eyeRelative, camera.ViewDirection));
+        const std::uint32_t outcode = DepthOutcode(clip);
+        const float depth = static_cast<float>(glm::dot(eyeRelative, camera.ViewDirection));
         // Only vertices between the near and far planes are ever keyed (the others belong to
         // clipped triangles, keyed per clipped corner); their w >= near > 0.
-        this->VertexKey[i] = this->VertexOutcode[i] == 0
-          ? NearnessKey(camera.Parallel, clip.w, this->VertexDepth[i])
-          : 0.0f;
-        this->VertexEyePosition[i] = glm::vec3(eyeRelative);
+        const float key = outcode == 0 ? NearnessKey(camera.Parallel, clip.w, depth) : 0.0f;
+        this->VertexClip[i] = clip;
+        this->VertexDepth[i] = depth;
+        this->VertexRaster[i] = { ToWindow(clip, width, height), key, outcode };
+        ShadingVertex& shading = this->VertexShading[i];
+        shading.EyePosition = glm::vec3(eyeRelative);
+        shading.Normal = glm::vec3(0.0f);
+        shading.Key = key;
+        shading.Intensity = 0.0f;
         if (f.Normals)
         {
           const glm::dvec3 normal((*f.Normals)[i]);
-          this->VertexNormal[i] = SafeNormalize(identityModel ? normal : f.NormalMatrix * normal);
+          shading.Normal = SafeNormalize(identityModel ? normal : f.NormalMatrix * normal);
         }
         if (gouraud)
         {
           // Lit with the normal as given: right for every front-facing triangle. Back-facing ones
           // under two-sided lighting relight their corners with flipped normals when they show.
-          this->VertexIntensity[i] = f.Shade(this->VertexEyePosition[i], this->VertexNormal[i]);
+          shading.Intensity = f.Shade(shading.EyePosition, shading.Normal);
         }
       }
     });
@@ -355,9 +354,9 @@ void Renderer::BinTriangles(const Frame& f, RenderStats& stats)
         for (std::size_t t = first; t < last; ++t)
         {
           const glm::u32vec3& tri = mesh.Triangles[t];
-          const unsigned o0 = this->VertexOutcode[tri[0]];
-          const unsigned o1 = this->VertexOutcode[tri[1]];
-          const unsigned o2 = this->VertexOutcode[tri[2]];
+          const unsigned o0 = this->VertexRaster[tri[0]].Outcode;
+          const unsigned o1 = this->VertexRaster[tri[1]].Outcode;
+          const unsigned o2 = this->VertexRaster[tri[2]].Outcode;
           if (o0 & o1 & o2)
           {
             continue; // wholly in front of the near plane or beyond the far plane
@@ -368,7 +367,7 @@ void Renderer::BinTriangles(const Frame& f, RenderStats& stats)
           {
             for (int k = 0; k < 3; ++k)
             {
-              window[k] = this->VertexWindow[tri[k]];
+              window[k] = this->VertexRaster[tri[k]].Window;
             }
           }
           else
@@ -473,7 +472,9 @@ void ScanIntoBuffers(
   const float k0 = rt.Key[0], k10 = rt.Key[1] - rt.Key[0], k20 = rt.Key[2] - rt.Key[0];
   const float q1 = rt.Key[1], q2 = rt.Key[2];
   const glm::vec2 c0 = rt.Corner[0], c10 = rt.Corner[1] - c0, c20 = rt.Corner[2] - c0;
-  const std::uint32_t stored = rt.Clipped ? (id | Renderer::kClippedBit) : id;
+  const std::uint32_t stored = rt.Clipped ? (id | Renderer::kClippedBit)
+    : area2 < 0.0                         ? (id | Renderer::kBackFacingBit)
+                                          : id;
 
   ScanTriangle(rt.Window, rowBegin, rowEnd, target.Width,
     [&](int row, int columnBegin, int columnEnd)
@@ -569,13 +570,14 @@ void Renderer::RasterizeBand(const Frame& f, int band)
     {
       const glm::u32vec3& tri = mesh.Triangles[t];
       RasterTriangle rt;
-      if ((this->VertexOutcode[tri[0]] | this->VertexOutcode[tri[1]] |
-            this->VertexOutcode[tri[2]]) == 0)
+      const RasterVertex* corner[3] = { &this->VertexRaster[tri[0]], &this->VertexRaster[tri[1]],
+        &this->VertexRaster[tri[2]] };
+      if ((corner[0]->Outcode | corner[1]->Outcode | corner[2]->Outcode) == 0)
       {
         for (int k = 0; k < 3; ++k)
         {
-          rt.Window[k] = this->VertexWindow[tri[k]];
-          rt.Key[k] = this->VertexKey[tri[k]];
+          rt.Window[k] = corner[k]->Window;
+          rt.Key[k] = corner[k]->Key;
         }
         rt.Clipped = false;
         ScanIntoBuffers(rt, t, rowBegin, rowEnd, target);
@@ -688,41 +690,36 @@ struct Renderer::Kernels
     bool Clamp;
   };
 
-  static void SetUp(const Context& c, std::uint32_t t, TriangleSetup& s)
+  // stored: the visibility-buffer entry, whose flag bits say whether the triangle was clipped
+  // and, if not, whether it faces away in the image.
+  static void SetUp(const Context& c, std::uint32_t stored, TriangleSetup& s)
   {
-    const Renderer& r = *c.Self;
     const Frame& f = *c.F;
+    const std::uint32_t t = stored & kIdBits;
     const glm::u32vec3& tri = c.Mesh->Triangles[t];
+    const ShadingVertex* v[3] = { &c.Self->VertexShading[tri[0]], &c.Self->VertexShading[tri[1]],
+      &c.Self->VertexShading[tri[2]] };
     s.Id = t;
     // 1/w at corners 1 and 2 (used only under perspective, where it is the nearness key).
-    s.Q1 = r.VertexKey[tri[1]];
-    s.Q2 = r.VertexKey[tri[2]];
+    s.Q1 = v[1]->Key;
+    s.Q2 = v[2]->Key;
     // Two-sided lighting as VTK does it (gl_FrontFacing): a triangle wound clockwise in the
     // image faces away and is lit with its normals flipped. Decided per triangle, not per
-    // pixel, so interpolated normals near a silhouette are never flipped one pixel at a time.
-    // A clipped triangle has no image of all its corners: there the facet normal against the
-    // view vector decides, which is the same test in 3D.
+    // pixel, so interpolated normals near a silhouette are never flipped one pixel at a time;
+    // scan conversion, which has the winding at hand, marks it. A clipped triangle has no
+    // image of all its corners: there the facet normal against the view vector decides, which
+    // is the same test in 3D.
     const bool flat = f.Settings->Mode == ShadingMode::Flat;
-    const bool clipped =
-      (r.VertexOutcode[tri[0]] | r.VertexOutcode[tri[1]] | r.VertexOutcode[tri[2]]) != 0;
+    const bool clipped = (stored & kClippedBit) != 0;
     const glm::vec3 centroid = flat || clipped
-      ? (r.VertexEyePosition[tri[0]] + r.VertexEyePosition[tri[1]] + r.VertexEyePosition[tri[2]]) /
-        3.0f
+      ? (v[0]->EyePosition + v[1]->EyePosition + v[2]->EyePosition) / 3.0f
       : glm::vec3(0.0f);
     s.Facet = flat || clipped ? f.WorldFacetNormal(tri) : glm::vec3(0.0f); // Phong: on demand
     bool backFacing = false;
     if (f.Settings->TwoSidedLighting)
     {
-      if (clipped)
-      {
-        backFacing = glm::dot(s.Facet, f.ViewVector(centroid)) < 0.0f;
-      }
-      else
-      {
-        const glm::dvec2 window[3] = { r.VertexWindow[tri[0]], r.VertexWindow[tri[1]],
-          r.VertexWindow[tri[2]] };
-        backFacing = SignedArea2(window) < 0.0;
-      }
+      backFacing =
+        clipped ? glm::dot(s.Facet, f.ViewVector(centroid)) < 0.0f : (stored & kBackFacingBit) != 0;
     }
     const float sign = backFacing ? -1.0f : 1.0f;
     s.Sign = sign;
@@ -759,8 +756,7 @@ struct Renderer::Kernels
         float corner[3];
         for (int k = 0; k < 3; ++k)
         {
-          corner[k] = backFacing ? f.Shade(r.VertexEyePosition[tri[k]], -r.VertexNormal[tri[k]])
-                                 : r.VertexIntensity[tri[k]];
+          corner[k] = backFacing ? f.Shade(v[k]->EyePosition, -v[k]->Normal) : v[k]->Intensity;
         }
         s.I0 = corner[0];
         s.I10 = corner[1] - corner[0];
@@ -770,12 +766,12 @@ struct Renderer::Kernels
         break;
       }
       case ShadingMode::Phong:
-        s.N0 = sign * r.VertexNormal[tri[0]];
-        s.N10 = sign * r.VertexNormal[tri[1]] - s.N0;
-        s.N20 = sign * r.VertexNormal[tri[2]] - s.N0;
-        s.P0 = r.VertexEyePosition[tri[0]];
-        s.P10 = r.VertexEyePosition[tri[1]] - s.P0;
-        s.P20 = r.VertexEyePosition[tri[2]] - s.P0;
+        s.N0 = sign * v[0]->Normal;
+        s.N10 = sign * v[1]->Normal - s.N0;
+        s.N20 = sign * v[2]->Normal - s.N0;
+        s.P0 = v[0]->EyePosition;
+        s.P10 = v[1]->EyePosition - s.P0;
+        s.P20 = v[2]->EyePosition - s.P0;
         break;
     }
   }
@@ -909,11 +905,11 @@ struct Renderer::Kernels
           continue;
         }
         const std::uint32_t stored = r.PixelTriangle[pixel];
-        const std::uint32_t t = stored & ~kClippedBit;
+        const std::uint32_t t = stored & kIdBits;
         TriangleSetup& s = c.Cache[t & c.CacheMask];
         if (s.Id != t || s.Generation != c.Generation)
         {
-          SetUp(c, t, s);
+          SetUp(c, stored, s);
           s.Generation = c.Generation;
         }
         // Depth straight from the key: clip w is the eye depth along the view direction

@@ -112,12 +112,15 @@ public:
     RenderStats* stats = nullptr);
 
   /// Rows per band: the unit of work handed to a thread.
-  static constexpr int kBandHeight = 16;
+  static constexpr int kBandHeight = 32;
   static constexpr std::uint32_t kNoTriangle = 0xffffffffu;
   /// Marks a visibility-buffer entry whose weights are already final (a clipped triangle).
   static constexpr std::uint32_t kClippedBit = 0x80000000u;
-  /// Triangles per mesh: ids must leave kClippedBit free.
-  static constexpr std::size_t kMaxTriangles = kClippedBit - 1;
+  /// Marks a visibility-buffer entry of an unclipped triangle wound clockwise in the image.
+  static constexpr std::uint32_t kBackFacingBit = 0x40000000u;
+  static constexpr std::uint32_t kIdBits = kBackFacingBit - 1;
+  /// Triangles per mesh: ids must leave the two flag bits free.
+  static constexpr std::size_t kMaxTriangles = kIdBits;
 
 private:
   struct Frame;
@@ -131,16 +134,27 @@ private:
   ParallelFor For;
   int Threads = 1;
 
-  // Per vertex, rebuilt each frame in buffers that keep their capacity.
-  std::vector<glm::dvec4> VertexClip;
-  std::vector<glm::dvec2> VertexWindow;
+  // Per vertex, rebuilt each frame in buffers that keep their capacity. What scan conversion
+  // reads of a vertex and what shading set-up reads are each one record, so that a triangle's
+  // random vertex accesses touch one cache line per corner, not one per attribute.
+  struct RasterVertex
+  {
+    glm::dvec2 Window;
+    float Key; // nearness: 1/w, or -depth under parallel projection
+    std::uint32_t Outcode;
+  };
+  struct ShadingVertex
+  {
+    glm::vec3 EyePosition; // eye-relative world coordinates
+    glm::vec3 Normal;      // world, unit (Gouraud, Phong)
+    float Key;             // as RasterVertex::Key: 1/w for perspective weights
+    float Intensity;       // Gouraud: lit once per vertex
+  };
+  std::vector<RasterVertex> VertexRaster;
+  std::vector<ShadingVertex> VertexShading;
+  std::vector<glm::dvec4> VertexClip; // clip coordinates and depth: clipping only
   std::vector<float> VertexDepth;
-  std::vector<float> VertexKey; // nearness: 1/w, or -depth under parallel projection
-  std::vector<unsigned char> VertexOutcode;
-  std::vector<glm::vec3> VertexEyePosition; // eye-relative world coordinates
-  std::vector<glm::vec3> VertexNormal;      // world, unit
-  std::vector<float> VertexIntensity;       // Gouraud
-  std::vector<glm::vec3> FallbackNormals;   // when the mesh has none
+  std::vector<glm::vec3> FallbackNormals; // when the mesh has none
 
   // Visibility buffer: each pixel's nearness key (1/w, or -depth under parallel projection;
   // -inf on background), the triangle that won it and its interpolation weights.
