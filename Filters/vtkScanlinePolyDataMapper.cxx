@@ -174,12 +174,11 @@ bool vtkScanlinePolyDataMapper::Render(vtkRenderer* renderer, vtkActor* actor, c
   settings.Background = static_cast<float>(scanshade::Luminance(renderer->GetBackground()));
   settings.TwoSidedLighting = renderer->GetTwoSidedLighting() != 0;
   settings.BackfaceCulling = property->GetBackfaceCulling() != 0;
-  if (!this->Bridge->Render(scene, settings, this->NumberOfThreads, error))
+  if (!this->Bridge->Render(scene, settings, this->NumberOfThreads, this->Image, error))
   {
     vtkErrorMacro(<< error);
     return false;
   }
-  this->Bridge->CopyFrameTo(this->Image);
   return true;
 }
 

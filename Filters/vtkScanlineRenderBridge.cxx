@@ -607,15 +607,6 @@ void GetStageMilliseconds(const RenderStats& stats, double milliseconds[4])
   milliseconds[3] = stats.ShadingMs;
 }
 
-void RenderBridge::InScope(const std::function<void()>& work) const
-{
-  // ParaView's VTK defaults to the Sequential backend although STDThread is compiled in.
-  const char* backend = vtkSMPTools::GetBackend();
-  const std::string useBackend =
-    backend && std::strcmp(backend, "Sequential") == 0 ? "STDThread" : (backend ? backend : "");
-  vtkSMPTools::LocalScope(vtkSMPTools::Config{ this->Threads, useBackend, false }, work);
-}
-
 bool RenderBridge::GetBounds(double bounds[6]) const
 {
   if (this->Mesh.Points.empty())
@@ -637,8 +628,31 @@ bool RenderBridge::GetBounds(double bounds[6]) const
   return true;
 }
 
+namespace
+{
+
+// The array image gets for name: the previous frame's when nothing holds it but the bridge (and
+// the very image being refilled), so that a frame at an unchanged size neither allocates nor
+// faults in fresh pages; a new one otherwise, so that an array a caller kept is never
+// overwritten.
+template <class ArrayType>
+void PrepareArray(
+  vtkSmartPointer<ArrayType>& kept, vtkImageData* image, const char* name, vtkIdType count)
+{
+  const bool heldByImage = kept && image->GetPointData()->GetArray(name) == kept.Get();
+  const bool free = kept && kept->GetReferenceCount() == (heldByImage ? 2 : 1);
+  if (!free || kept->GetNumberOfTuples() != count)
+  {
+    kept = vtkSmartPointer<ArrayType>::New();
+    kept->SetName(name);
+    kept->SetNumberOfTuples(count);
+  }
+}
+
+} // namespace
+
 bool RenderBridge::Render(
-  Scene scene, const RenderSettings& settings, int threads, std::string& error)
+  Scene scene, const RenderSettings& settings, int threads, vtkImageData* image, std::string& error)
 {
   if (settings.Width <= 0 || settings.Height <= 0 ||
     std::size_t(settings.Width) * std::size_t(settings.Height) > kMaxPixels)
@@ -665,6 +679,13 @@ bool RenderBridge::Render(
   const char* backend = vtkSMPTools::GetBackend();
   const std::string useBackend =
     backend && std::strcmp(backend, "Sequential") == 0 ? "STDThread" : (backend ? backend : "");
+  const vtkIdType pixels = vtkIdType(settings.Width) * settings.Height;
+  PrepareArray(this->KeptIntensity, image, "Intensity", pixels);
+  PrepareArray(this->KeptDepth, image, "Depth", pixels);
+  PrepareArray(this->KeptMask, image, "Mask", pixels);
+  this->Frame.ExternalIntensity = this->KeptIntensity->GetPointer(0);
+  this->Frame.ExternalDepth = this->KeptDepth->GetPointer(0);
+  this->Frame.ExternalMask = this->KeptMask->GetPointer(0);
   bool rendered = false;
   vtkSMPTools::LocalScope(vtkSMPTools::Config{ threads, useBackend, false },
     [&]()
@@ -679,56 +700,25 @@ bool RenderBridge::Render(
         vtkSMPTools::GetEstimatedNumberOfThreads());
       rendered = this->Core.Render(scene, settings, this->Frame, &this->Stats);
     });
+  this->Frame.ExternalIntensity = nullptr;
+  this->Frame.ExternalDepth = nullptr;
+  this->Frame.ExternalMask = nullptr;
   if (!rendered)
   {
     error = "rendering failed";
+    return false;
   }
-  return rendered;
-}
-
-namespace
-{
-
-// Copies values into an array for the image. The array of the previous frame is reused when
-// nothing holds it but the bridge (and the very image being refilled): a frame at an unchanged
-// size then neither allocates nor faults in fresh pages, and an array a caller kept from an
-// earlier frame is never overwritten. The copy is split among vtkSMPTools' threads.
-template <class ArrayType, class Value>
-void CopyArray(vtkSmartPointer<ArrayType>& kept, vtkImageData* image, const char* name,
-  const std::vector<Value>& values)
-{
-  const auto count = static_cast<vtkIdType>(values.size());
-  const bool heldByImage = kept && image->GetPointData()->GetArray(name) == kept.Get();
-  const bool free = kept && kept->GetReferenceCount() == (heldByImage ? 2 : 1);
-  if (!free || kept->GetNumberOfTuples() != count)
-  {
-    kept = vtkSmartPointer<ArrayType>::New();
-    kept->SetName(name);
-    kept->SetNumberOfTuples(count);
-  }
-  Value* target = kept->GetPointer(0);
-  vtkSMPTools::For(0, count, 1 << 16,
-    [&](vtkIdType begin, vtkIdType end)
-    { std::memcpy(target + begin, values.data() + begin, (end - begin) * sizeof(Value)); });
-  kept->Modified();
-  image->GetPointData()->AddArray(kept); // replaces an array of the same name
-}
-
-} // namespace
-
-void RenderBridge::CopyFrameTo(vtkImageData* image)
-{
-  image->SetExtent(0, this->Frame.Width - 1, 0, this->Frame.Height - 1, 0, 0);
+  image->SetExtent(0, settings.Width - 1, 0, settings.Height - 1, 0, 0);
   image->SetSpacing(1.0, 1.0, 1.0);
   image->SetOrigin(0.0, 0.0, 0.0);
-  this->InScope(
-    [&]()
-    {
-      CopyArray(this->KeptIntensity, image, "Intensity", this->Frame.Intensity);
-      CopyArray(this->KeptDepth, image, "Depth", this->Frame.Depth);
-      CopyArray(this->KeptMask, image, "Mask", this->Frame.Mask);
-    });
+  for (vtkDataArray* array : { static_cast<vtkDataArray*>(this->KeptIntensity),
+         static_cast<vtkDataArray*>(this->KeptDepth), static_cast<vtkDataArray*>(this->KeptMask) })
+  {
+    array->Modified();
+    image->GetPointData()->AddArray(array); // replaces an array of the same name
+  }
   image->GetPointData()->SetActiveScalars("Intensity");
+  return true;
 }
 
 } // namespace scanshade

@@ -128,19 +128,17 @@ public:
   /// Bounds of the mesh's points; false when it has none.
   bool GetBounds(double bounds[6]) const;
 
-  /// Renders the current mesh. threads = 0 uses vtkSMPTools' default (VTK_SMP_MAX_THREADS);
-  /// the STDThread backend is chosen when VTK's default is Sequential.
-  bool Render(Scene scene, const RenderSettings& settings, int threads, std::string& error);
-  const FrameBuffer& GetFrame() const { return this->Frame; }
+  /// Renders the current mesh into image, in place: its Intensity (active scalars), Depth and
+  /// Mask point arrays are the memory the renderer writes, so a frame is never copied. The
+  /// arrays of the last frame are reused while nothing but the bridge and image holds them; an
+  /// array a caller kept from an earlier frame is never overwritten. threads = 0 uses
+  /// vtkSMPTools' default (VTK_SMP_MAX_THREADS); the STDThread backend is chosen when VTK's
+  /// default is Sequential. On failure image is left as it was.
+  bool Render(Scene scene, const RenderSettings& settings, int threads, vtkImageData* image,
+    std::string& error);
   const RenderStats& GetStats() const { return this->Stats; }
 
-  /// Copies the last frame into image: Intensity (active scalars), Depth and Mask point arrays.
-  void CopyFrameTo(vtkImageData* image);
-
 private:
-  // Runs work with the thread count of the last Render and a threaded vtkSMPTools backend.
-  void InScope(const std::function<void()>& work) const;
-
   TriangleMesh Mesh;
   HeightMap Height;
   const vtkDataObject* MeshInput = nullptr;
@@ -150,7 +148,6 @@ private:
   Renderer Core;
   FrameBuffer Frame;
   RenderStats Stats;
-  int Threads = 0;
   // The output arrays of the last frame, reused while no one else holds them.
   vtkSmartPointer<vtkFloatArray> KeptIntensity;
   vtkSmartPointer<vtkFloatArray> KeptDepth;

@@ -172,12 +172,11 @@ bool vtkScanlineShade::Render(vtkDataObject* input, vtkImageData* bumpMap, vtkIm
   // Mesh extraction (and normals) take the first tenth; ParaView's progress bar follows.
   this->UpdateProgress(0.1);
   settings.Progress = [this](double fraction) { this->UpdateProgress(0.1 + 0.9 * fraction); };
-  if (!this->Bridge->Render(scene, settings, this->NumberOfThreads, error))
+  if (!this->Bridge->Render(scene, settings, this->NumberOfThreads, output, error))
   {
     vtkErrorMacro(<< error);
     return false;
   }
-  this->Bridge->CopyFrameTo(output);
   return true;
 }
 

@@ -11,6 +11,14 @@ bool FrameBuffer::Resize(int width, int height)
   }
   this->Width = width;
   this->Height = height;
+  if (this->IsExternal())
+  {
+    // Rendered in place elsewhere: no stale copy of an earlier frame stays here.
+    std::vector<float>().swap(this->Intensity);
+    std::vector<float>().swap(this->Depth);
+    std::vector<std::uint8_t>().swap(this->Mask);
+    return true;
+  }
   const std::size_t count = this->GetNumberOfPixels();
   this->Intensity.resize(count);
   this->Depth.resize(count);

@@ -23,8 +23,25 @@ struct FrameBuffer
   std::vector<float> Depth;       // eye-space distance along the view direction, +inf on background
   std::vector<std::uint8_t> Mask; // 1 where a facet covers the pixel centre
 
+  /// Optional caller-owned storage of GetNumberOfPixels() values each, e.g. a vtkImageData's
+  /// own arrays, so that a frame is rendered in place and never copied: when all three are set,
+  /// Resize leaves the vectors empty and rendering writes here instead.
+  float* ExternalIntensity = nullptr;
+  float* ExternalDepth = nullptr;
+  std::uint8_t* ExternalMask = nullptr;
+
   /// False (and nothing changed) when the size is not positive or exceeds kMaxPixels.
   bool Resize(int width, int height);
+  bool IsExternal() const
+  {
+    return this->ExternalIntensity && this->ExternalDepth && this->ExternalMask;
+  }
+  float* IntensityData()
+  {
+    return this->IsExternal() ? this->ExternalIntensity : this->Intensity.data();
+  }
+  float* DepthData() { return this->IsExternal() ? this->ExternalDepth : this->Depth.data(); }
+  std::uint8_t* MaskData() { return this->IsExternal() ? this->ExternalMask : this->Mask.data(); }
   std::size_t GetNumberOfPixels() const { return std::size_t(this->Width) * this->Height; }
 };
 

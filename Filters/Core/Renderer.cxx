@@ -1127,7 +1127,7 @@ std::size_t Renderer::ShadeBand(const Frame& f, int band)
     cache.resize(entries);
   }
   const Kernels::Context context{ this, &f, f.Input->Mesh, cache.data(), &batch, entries - 1,
-    ++generation, f.Output->Intensity.data(), f.Output->Depth.data(), f.Output->Mask.data(),
+    ++generation, f.Output->IntensityData(), f.Output->DepthData(), f.Output->MaskData(),
     f.Settings->Background, f.Settings->ClampIntensity };
   const Kernels::RowShader shader = Kernels::Choose(f, f.Settings->GeneralKernel, nullptr);
   return shader(context, rowBegin, rowEnd);

@@ -171,6 +171,34 @@ int main()
     CHECK(SameArrays(images[0], images[2]));
   }
 
+  // Frames render in place into the output's arrays: the next frame at the same size reuses
+  // them (no allocation, no copy), unless a caller still holds one, which is then left as it was.
+  {
+    vtkNew<vtkScanlineShade> shade;
+    Configure(shade);
+    shade->SetInputData(Sphere(0.0));
+    shade->Update();
+    vtkDataArray* first = shade->GetOutput()->GetPointData()->GetArray("Intensity");
+    shade->SetSpecularPower(5.0);
+    shade->Update();
+    vtkDataArray* second = shade->GetOutput()->GetPointData()->GetArray("Intensity");
+    CHECK(second == first); // reused, not reallocated
+    vtkSmartPointer<vtkDataArray> held = second;
+    vtkNew<vtkFloatArray> before;
+    before->DeepCopy(held);
+    shade->SetSpecularPower(60.0);
+    shade->Update();
+    vtkDataArray* third = shade->GetOutput()->GetPointData()->GetArray("Intensity");
+    CHECK(third != held.Get());
+    bool unchanged = true, changed = false;
+    for (vtkIdType i = 0; i < held->GetNumberOfTuples(); ++i)
+    {
+      unchanged = unchanged && held->GetComponent(i, 0) == before->GetComponent(i, 0);
+      changed = changed || third->GetComponent(i, 0) != held->GetComponent(i, 0);
+    }
+    CHECK(unchanged && changed);
+  }
+
   // Composite input: two spheres in a multiblock cover what each covers alone.
   {
     vtkNew<vtkMultiBlockDataSet> blocks;
