@@ -167,16 +167,17 @@ SCANSHADE_ALWAYS_INLINE float BitsFloat(std::uint32_t bits)
 /// log2 x for x in (0, ~1]: exponent plus log2 of the mantissa m in [sqrt(1/2), sqrt(2)) from
 /// (2 / ln 2) atanh(z), z = (m - 1) / (m + 1), |z| <= 0.1716, to z^9 (the next term is below
 /// 3e-9 relative). m - 1 is exact, so log2 stays accurate relative to itself near x = 1, where
-/// a large shininess magnifies it. Subnormal x are scaled by 2^24 first.
+/// a large shininess magnifies it. Subnormal x count as the smallest normal float, 2^-126:
+/// a v.r that small is rounding noise (v.r itself carries errors near 1e-8).
 SCANSHADE_ALWAYS_INLINE float Log2Unit(float x)
 {
-  const bool subnormal = x < 1.17549435e-38f;
-  const std::uint32_t bits = FloatBits(subnormal ? x * 16777216.0f : x);
-  const int biased = static_cast<int>((bits >> 23) & 0xffu);
+  const float normal = x > 1.17549435e-38f ? x : 1.17549435e-38f;
+  const std::uint32_t bits = FloatBits(normal);
+  const int biased = static_cast<int>(bits >> 23);                      // the sign bit is clear
   const float mantissa = BitsFloat((bits & 0x007fffffu) | 0x3f800000u); // [1, 2)
   const bool high = mantissa > 1.41421356f;
   const float m = high ? mantissa * 0.5f : mantissa;
-  const int exponent = biased - 127 - (subnormal ? 24 : 0) + (high ? 1 : 0);
+  const int exponent = biased - (high ? 126 : 127);
   const float z = (m - 1.0f) / (m + 1.0f);
   const float z2 = z * z;
   const float series = z *

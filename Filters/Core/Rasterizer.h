@@ -27,17 +27,15 @@ namespace scanshade
 /// floor, and the result is the same integer.
 inline int FirstCentreAtOrAfter(double coordinate, int lowest, int highest)
 {
-  const double v = coordinate - 0.5;
-  if (!(v > lowest)) // also catches NaN
-  {
-    return lowest;
-  }
+  // max(lowest, v) is one maxsd, and gives lowest for NaN: the lower clamp is the unpredictable
+  // one (spans and rows starting left of or below the image), so it has no branch.
+  const double v = std::max(double(lowest), coordinate - 0.5);
   if (!(v < highest))
   {
     return highest;
   }
   const int truncated = static_cast<int>(v);
-  return truncated < v ? truncated + 1 : truncated;
+  return truncated + (static_cast<double>(truncated) < v ? 1 : 0);
 }
 
 /// Twice the signed area of a window-space triangle: positive when counter-clockwise (front

@@ -104,8 +104,9 @@ struct Renderer::Frame
     {
       return this->ParallelViewVector;
     }
-    const float length = glm::length(p);
-    return length > 0.0f ? -p / length : this->ParallelViewVector;
+    // As the batched kernels compute it, so that scalar and batched shading agree.
+    const float length = std::sqrt((p.x * p.x + p.y * p.y) + p.z * p.z);
+    return length > 0.0f ? p * (-1.0f / length) : this->ParallelViewVector;
   }
 
   float Shade(const glm::vec3& p, const glm::vec3& n) const
@@ -300,12 +301,12 @@ void Renderer::SetUpVertices(const Frame& f)
           const glm::dvec3 normal((*f.Normals)[i]);
           shading.Normal = SafeNormalize(identityModel ? normal : f.NormalMatrix * normal);
         }
-        if (gouraud)
-        {
-          // Lit with the normal as given: right for every front-facing triangle. Back-facing ones
-          // under two-sided lighting relight their corners with flipped normals when they show.
-          shading.Intensity = f.Shade(shading.EyePosition, shading.Normal);
-        }
+      }
+      if (gouraud)
+      {
+        // Lit with the normal as given: right for every front-facing triangle. Back-facing ones
+        // under two-sided lighting relight their corners with flipped normals when they show.
+        this->LightVertices(f, begin, end);
       }
     });
 }
@@ -1100,6 +1101,51 @@ std::string Renderer::KernelName(const Frame& f)
   return name;
 }
 
+namespace
+{
+// Each thread's batch, for shading rows and for lighting Gouraud's vertices.
+PixelBatch& ThreadBatch()
+{
+  thread_local PixelBatch batch;
+  return batch;
+}
+} // namespace
+
+void Renderer::LightVertices(const Frame& f, std::size_t begin, std::size_t end)
+{
+  constexpr std::size_t kBlock = 256;
+  PixelBatch& batch = ThreadBatch();
+  batch.Reserve(kBlock);
+  batch.ParallelView = f.ParallelViewVector;
+  const bool parallel = f.Input->View.Parallel;
+  for (std::size_t first = begin; first < end; first += kBlock)
+  {
+    const std::size_t count = std::min(kBlock, end - first);
+    for (std::size_t k = 0; k < count; ++k)
+    {
+      const ShadingVertex& v = this->VertexShading[first + k];
+      batch.Nx[k] = v.Normal.x;
+      batch.Ny[k] = v.Normal.y;
+      batch.Nz[k] = v.Normal.z;
+      batch.Px[k] = v.EyePosition.x;
+      batch.Py[k] = v.EyePosition.y;
+      batch.Pz[k] = v.EyePosition.z;
+    }
+    if (parallel)
+    {
+      Kernels::LightBatch<true, Kernels::Lighting::General, true>(f.Model, batch, count);
+    }
+    else
+    {
+      Kernels::LightBatch<false, Kernels::Lighting::General, true>(f.Model, batch, count);
+    }
+    for (std::size_t k = 0; k < count; ++k)
+    {
+      this->VertexShading[first + k].Intensity = batch.Value[k];
+    }
+  }
+}
+
 std::size_t Renderer::ShadeBand(const Frame& f, int band)
 {
   const int width = f.Settings->Width;
@@ -1109,7 +1155,7 @@ std::size_t Renderer::ShadeBand(const Frame& f, int band)
   // enough, and no clearing either, as each band shading has a generation of its own.
   thread_local std::vector<TriangleSetup> cache;
   thread_local std::uint64_t generation = 0;
-  thread_local PixelBatch batch;
+  PixelBatch& batch = ThreadBatch();
   batch.Reserve(std::size_t(width));
   batch.ParallelView = f.ParallelViewVector;
   std::size_t binned = 0;

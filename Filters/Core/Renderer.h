@@ -126,6 +126,7 @@ private:
   struct Frame;
   struct Kernels;
   void SetUpVertices(const Frame& f);
+  void LightVertices(const Frame& f, std::size_t begin, std::size_t end);
   void BinTriangles(const Frame& f, RenderStats& stats);
   void RasterizeBand(const Frame& f, int band);
   std::size_t ShadeBand(const Frame& f, int band);
