@@ -64,17 +64,14 @@ float ClampWeight(float weight, float high)
   return weight > 0.0f ? (weight < high ? weight : high) : 0.0f;
 }
 
-/// A triangle ready for scan conversion: window positions and nearness keys at its corners,
-/// and the corners' barycentric coordinates in the input triangle (only when clipped; an
-/// unclipped triangle's corners are the identity and need no remapping).
+/// A piece of a clipped triangle ready for scan conversion: window positions and nearness keys
+/// at its corners, and the corners' barycentric coordinates in the input triangle.
 struct RasterTriangle
 {
   glm::dvec2 Window[3];
   float Key[3]; // nearness: 1/w (perspective) or -depth (parallel)
   glm::vec2 Corner[3];
-  bool Clipped;
 };
-
 glm::vec3 SafeNormalize(const glm::dvec3& v)
 {
   const double length = glm::length(v);
@@ -430,12 +427,12 @@ void Renderer::BinTriangles(const Frame& f, RenderStats& stats)
 namespace
 {
 
-// Scan-converts one triangle into the visibility buffers of rows [rowBegin, rowEnd): per pixel
-// the nearness key (1/w under perspective, -depth under parallel projection: linear in the
-// image, larger is nearer), the triangle and the two screen-space weights. The perspective
-// division waits for the shading pass, which does it once per visible pixel instead of once
-// per pixel tested. A clipped piece stores its final weights in the input triangle instead,
-// and says so with kClippedBit.
+// Scan conversion writes the visibility buffers of rows [rowBegin, rowEnd): per pixel the
+// nearness key (1/w under perspective, -depth under parallel projection: linear in the image,
+// larger is nearer), the triangle and the two screen-space weights. The perspective division
+// waits for the shading pass, which does it once per visible pixel instead of once per pixel
+// tested. A clipped piece stores its final weights in the input triangle instead, and says so
+// with kClippedBit.
 struct RasterTarget
 {
   int Width;
@@ -448,7 +445,7 @@ struct RasterTarget
   bool PerspectiveWeights; // attributes interpolated perspective-correctly
 };
 
-void ScanIntoBuffers(
+void ScanClippedPiece(
   const RasterTriangle& rt, std::uint32_t id, int rowBegin, int rowEnd, const RasterTarget& target)
 {
   const double area2 = SignedArea2(rt.Window);
@@ -456,38 +453,23 @@ void ScanIntoBuffers(
   {
     return; // zero area in the image: no pixel centre to cover
   }
-  // Screen-space barycentric weights as plane equations about corner 0, set up at the first
-  // span: most triangles of a fine mesh hold no pixel centre, and the division is then saved.
+  // Screen-space barycentric weights of the piece as plane equations about its corner 0.
   const glm::dvec2& origin = rt.Window[0];
-  double b1x = 0.0, b1y = 0.0, b2x = 0.0, b2y = 0.0;
-  bool planes = false;
-  auto setUpPlanes = [&]()
-  {
-    const double inverseArea2 = 1.0 / area2;
-    b1x = (rt.Window[2].y - origin.y) * inverseArea2;
-    b1y = -(rt.Window[2].x - origin.x) * inverseArea2;
-    b2x = -(rt.Window[1].y - origin.y) * inverseArea2;
-    b2y = (rt.Window[1].x - origin.x) * inverseArea2;
-    planes = true;
-  };
+  const double inverseArea2 = 1.0 / area2;
+  const double b1x = (rt.Window[2].y - origin.y) * inverseArea2;
+  const double b1y = -(rt.Window[2].x - origin.x) * inverseArea2;
+  const double b2x = -(rt.Window[1].y - origin.y) * inverseArea2;
+  const double b2y = (rt.Window[1].x - origin.x) * inverseArea2;
   const float k0 = rt.Key[0], k10 = rt.Key[1] - rt.Key[0], k20 = rt.Key[2] - rt.Key[0];
   const float q1 = rt.Key[1], q2 = rt.Key[2];
   const glm::vec2 c0 = rt.Corner[0], c10 = rt.Corner[1] - c0, c20 = rt.Corner[2] - c0;
-  const std::uint32_t stored = rt.Clipped ? (id | Renderer::kClippedBit)
-    : area2 < 0.0                         ? (id | Renderer::kBackFacingBit)
-                                          : id;
+  const std::uint32_t stored = id | Renderer::kClippedBit;
 
   ScanTriangle(rt.Window, rowBegin, rowEnd, target.Width,
     [&](int row, int columnBegin, int columnEnd)
     {
-      if (!planes)
-      {
-        setUpPlanes();
-      }
       const double dy = row + 0.5 - origin.y;
       const double dx = columnBegin + 0.5 - origin.x;
-      // Each pixel's weights are the span start plus k steps: no error accumulates along a span
-      // and the value depends only on the pixel, not on where a band or thread began.
       const float b1Start = static_cast<float>(b1x * dx + b1y * dy);
       const float b2Start = static_cast<float>(b2x * dx + b2y * dy);
       const float b1Step = static_cast<float>(b1x);
@@ -498,23 +480,6 @@ void ScanIntoBuffers(
       float* keyRow = target.Key + rowOffset;
       std::uint32_t* triangleRow = target.Triangle + rowOffset;
       glm::vec2* weightRow = target.Weights + rowOffset;
-      if (!rt.Clipped)
-      {
-        for (int column = columnBegin; column < columnEnd; ++column)
-        {
-          const float k = static_cast<float>(column - columnBegin);
-          const float b1 = b1Start + k * b1Step;
-          const float b2 = b2Start + k * b2Step;
-          const float key = k0 + b1 * k10 + b2 * k20;
-          if (key > keyRow[column]) // strictly nearer: on a tie the first cell drawn stays
-          {
-            keyRow[column] = key;
-            triangleRow[column] = stored;
-            weightRow[column] = glm::vec2(b1, b2);
-          }
-        }
-        return;
-      }
       for (int column = columnBegin; column < columnEnd; ++column)
       {
         const float k = static_cast<float>(column - columnBegin);
@@ -525,7 +490,7 @@ void ScanIntoBuffers(
         {
           keyRow[column] = key;
           triangleRow[column] = stored;
-          // A clipped piece's weights are resolved now and mapped into the input triangle.
+          // Rare: the piece's weights are resolved now and mapped into the input triangle.
           glm::vec2 weights(b1, b2);
           if (target.Perspective && target.PerspectiveWeights)
           {
@@ -538,6 +503,158 @@ void ScanIntoBuffers(
         }
       }
     });
+}
+
+// One span of an unclipped triangle: each pixel's weights are the span start plus k steps
+// (no error accumulates along a span, and the value depends only on the pixel), its key the
+// plane of nearness keys; the z-test keeps the strictly nearer (ties keep the first drawn).
+inline void ScanUnclippedSpan(const RasterTarget& target, int row, int columnBegin, int columnEnd,
+  double originX, double originY, double b1x, double b1y, double b2x, double b2y, float k0,
+  float k10, float k20, std::uint32_t stored)
+{
+  const double dy = row + 0.5 - originY;
+  const double dx = columnBegin + 0.5 - originX;
+  const float b1Start = static_cast<float>(b1x * dx + b1y * dy);
+  const float b2Start = static_cast<float>(b2x * dx + b2y * dy);
+  const float b1Step = static_cast<float>(b1x);
+  const float b2Step = static_cast<float>(b2x);
+  target.RowFirst[row] = std::min(target.RowFirst[row], columnBegin);
+  target.RowLast[row] = std::max(target.RowLast[row], columnEnd);
+  const std::size_t rowOffset = std::size_t(row) * target.Width;
+  float* keyRow = target.Key + rowOffset;
+  std::uint32_t* triangleRow = target.Triangle + rowOffset;
+  glm::vec2* weightRow = target.Weights + rowOffset;
+  for (int column = columnBegin; column < columnEnd; ++column)
+  {
+    const float k = static_cast<float>(column - columnBegin);
+    const float b1 = b1Start + k * b1Step;
+    const float b2 = b2Start + k * b2Step;
+    const float key = k0 + b1 * k10 + b2 * k20;
+    if (key > keyRow[column])
+    {
+      keyRow[column] = key;
+      triangleRow[column] = stored;
+      weightRow[column] = glm::vec2(b1, b2);
+    }
+  }
+}
+
+// Unclipped triangles of a band, scan-converted kSize at a time in two passes. The first sets
+// every triangle up at once: ScanTriangle's sort, first rows, slopes and side, and the weight
+// planes, all as selects and unconditional divisions over small arrays, so the long latency
+// chain of one triangle's set-up (two divisions, three roundings to rows) overlaps with the
+// others' instead of stalling each triangle in turn. The second walks rows and spans exactly
+// as ScanTriangle does, from those values. Every value is computed by the same operations as
+// ScanTriangle and ScanIntoBuffers compute it, so coverage and weights are bit-identical.
+struct TriangleBatch
+{
+  static constexpr int kSize = 64;
+  double X0[kSize], Y0[kSize], X1[kSize], Y1[kSize], X2[kSize], Y2[kSize];
+  float Key0[kSize], Key1[kSize], Key2[kSize];
+  std::uint32_t Id[kSize];
+  double BottomX[kSize], BottomY[kSize], MiddleX[kSize], MiddleY[kSize], TopX[kSize], TopY[kSize];
+  double LongSlope[kSize], LowerSlope[kSize], UpperSlope[kSize];
+  double B1x[kSize], B1y[kSize], B2x[kSize], B2y[kSize];
+  float Key10[kSize], Key20[kSize];
+  int RowBottom[kSize], RowMiddle[kSize], RowTop[kSize];
+  bool Live[kSize], Left[kSize];
+  std::uint32_t Stored[kSize];
+  int Count = 0;
+};
+
+// FirstCentreAtOrAfter as selects: the same result for every input (below lowest or NaN:
+// lowest; at or above highest: highest).
+inline int FirstCentreSelect(double coordinate, double lowest, double highest)
+{
+  const double low = std::max(lowest, coordinate - 0.5);
+  const double v = low < highest ? low : highest;
+  const int truncated = static_cast<int>(v);
+  return truncated + (static_cast<double>(truncated) < v ? 1 : 0);
+}
+
+void SetUpTriangleBatch(TriangleBatch& b, int rowBegin, int rowEnd)
+{
+  const double lowest = rowBegin, highest = rowEnd;
+  for (int k = 0; k < b.Count; ++k)
+  {
+    const double x0 = b.X0[k], y0 = b.Y0[k], x1 = b.X1[k], y1 = b.Y1[k], x2 = b.X2[k], y2 = b.Y2[k];
+    const double area2 = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0); // SignedArea2
+    // ScanTriangle's sorting network on values: swap 0-1, then 1-2, then 0-1, on strict <.
+    const bool swap01 = y1 < y0;
+    const double ax = swap01 ? x1 : x0, ay = swap01 ? y1 : y0;
+    const double bx = swap01 ? x0 : x1, by = swap01 ? y0 : y1;
+    const bool swap12 = y2 < by;
+    const double topX = swap12 ? bx : x2, topY = swap12 ? by : y2;
+    const double cx = swap12 ? x2 : bx, cy = swap12 ? y2 : by;
+    const bool swapAgain = cy < ay;
+    const double bottomX = swapAgain ? cx : ax, bottomY = swapAgain ? cy : ay;
+    const double middleX = swapAgain ? ax : cx, middleY = swapAgain ? ay : cy;
+    b.BottomX[k] = bottomX;
+    b.BottomY[k] = bottomY;
+    b.MiddleX[k] = middleX;
+    b.MiddleY[k] = middleY;
+    b.TopX[k] = topX;
+    b.TopY[k] = topY;
+    b.RowBottom[k] = FirstCentreSelect(bottomY, lowest, highest);
+    b.RowMiddle[k] = FirstCentreSelect(middleY, lowest, highest);
+    b.RowTop[k] = FirstCentreSelect(topY, lowest, highest);
+    const double longSlope = (topX - bottomX) / (topY - bottomY);
+    const double lowerSlope = (middleX - bottomX) / (middleY - bottomY);
+    const double upperSlope = (topX - middleX) / (topY - middleY);
+    b.LongSlope[k] = topY > bottomY ? longSlope : 0.0;
+    b.LowerSlope[k] = middleY > bottomY ? lowerSlope : 0.0;
+    b.UpperSlope[k] = topY > middleY ? upperSlope : 0.0;
+    const double side =
+      (topX - bottomX) * (middleY - bottomY) - (topY - bottomY) * (middleX - bottomX);
+    b.Left[k] = side > 0.0;
+    const double inverseArea2 = 1.0 / area2;
+    b.B1x[k] = (y2 - y0) * inverseArea2;
+    b.B1y[k] = -(x2 - x0) * inverseArea2;
+    b.B2x[k] = -(y1 - y0) * inverseArea2;
+    b.B2y[k] = (x1 - x0) * inverseArea2;
+    b.Key10[k] = b.Key1[k] - b.Key0[k];
+    b.Key20[k] = b.Key2[k] - b.Key0[k];
+    // Zero area or not finite: no pixel centre to cover (std::isfinite, as a comparison).
+    b.Live[k] = area2 != 0.0 && std::abs(area2) <= std::numeric_limits<double>::max();
+    b.Stored[k] = area2 < 0.0 ? (b.Id[k] | Renderer::kBackFacingBit) : b.Id[k];
+  }
+}
+
+void ScanTriangleBatch(const TriangleBatch& b, const RasterTarget& target)
+{
+  for (int k = 0; k < b.Count; ++k)
+  {
+    if (!b.Live[k] || b.RowBottom[k] >= b.RowTop[k])
+    {
+      continue;
+    }
+    const double bottomX = b.BottomX[k], bottomY = b.BottomY[k], longSlope = b.LongSlope[k];
+    const bool left = b.Left[k];
+    auto walk = [&](double shortX, double shortY, double shortSlope, int first, int last)
+    {
+      for (int row = first; row < last; ++row)
+      {
+        const double y = row + 0.5;
+        const double xShort = shortX + (y - shortY) * shortSlope;
+        const double xLong = bottomX + (y - bottomY) * longSlope;
+        const int columnBegin = FirstCentreAtOrAfter(left ? xShort : xLong, 0, target.Width);
+        const int columnEnd = FirstCentreAtOrAfter(left ? xLong : xShort, 0, target.Width);
+        if (columnBegin < columnEnd)
+        {
+          ScanUnclippedSpan(target, row, columnBegin, columnEnd, b.X0[k], b.Y0[k], b.B1x[k],
+            b.B1y[k], b.B2x[k], b.B2y[k], b.Key0[k], b.Key10[k], b.Key20[k], b.Stored[k]);
+        }
+      }
+    };
+    if (b.RowBottom[k] < b.RowMiddle[k])
+    {
+      walk(bottomX, bottomY, b.LowerSlope[k], b.RowBottom[k], b.RowMiddle[k]);
+    }
+    if (b.RowMiddle[k] < b.RowTop[k])
+    {
+      walk(b.MiddleX[k], b.MiddleY[k], b.UpperSlope[k], b.RowMiddle[k], b.RowTop[k]);
+    }
+  }
 }
 
 } // namespace
@@ -564,31 +681,50 @@ void Renderer::RasterizeBand(const Frame& f, int band)
     this->PixelWeights.data(), this->RowFirst.data(), this->RowLast.data(), perspective,
     f.Settings->Interpolate == Interpolation::PerspectiveCorrect };
   const TriangleMesh& mesh = *f.Input->Mesh;
+  thread_local TriangleBatch batch;
+  batch.Count = 0;
+  auto flush = [&]()
+  {
+    SetUpTriangleBatch(batch, rowBegin, rowEnd);
+    ScanTriangleBatch(batch, target);
+    batch.Count = 0;
+  };
 
+  // Triangles are drawn in input order (ties keep the first drawn): a clipped one flushes the
+  // batch before it is scanned.
   for (std::size_t chunk = 0; chunk < f.Chunks; ++chunk)
   {
     for (std::uint32_t t : this->Bins[chunk][band])
     {
       const glm::u32vec3& tri = mesh.Triangles[t];
-      RasterTriangle rt;
-      const RasterVertex* corner[3] = { &this->VertexRaster[tri[0]], &this->VertexRaster[tri[1]],
-        &this->VertexRaster[tri[2]] };
-      if ((corner[0]->Outcode | corner[1]->Outcode | corner[2]->Outcode) == 0)
+      const RasterVertex& v0 = this->VertexRaster[tri[0]];
+      const RasterVertex& v1 = this->VertexRaster[tri[1]];
+      const RasterVertex& v2 = this->VertexRaster[tri[2]];
+      if ((v0.Outcode | v1.Outcode | v2.Outcode) == 0)
       {
-        for (int k = 0; k < 3; ++k)
+        const int k = batch.Count++;
+        batch.X0[k] = v0.Window.x;
+        batch.Y0[k] = v0.Window.y;
+        batch.X1[k] = v1.Window.x;
+        batch.Y1[k] = v1.Window.y;
+        batch.X2[k] = v2.Window.x;
+        batch.Y2[k] = v2.Window.y;
+        batch.Key0[k] = v0.Key;
+        batch.Key1[k] = v1.Key;
+        batch.Key2[k] = v2.Key;
+        batch.Id[k] = t;
+        if (batch.Count == TriangleBatch::kSize)
         {
-          rt.Window[k] = corner[k]->Window;
-          rt.Key[k] = corner[k]->Key;
+          flush();
         }
-        rt.Clipped = false;
-        ScanIntoBuffers(rt, t, rowBegin, rowEnd, target);
         continue;
       }
+      flush();
+      RasterTriangle rt;
       // Clipped: the polygon is re-derived here exactly as when binning (same operations, same
       // result) and fanned into triangles that carry their corners' input barycentrics.
       ClipVertex polygon[kMaxClippedVertices];
       const int corners = ClipToPolygon(tri, this->VertexClip, this->VertexDepth, polygon);
-      rt.Clipped = true;
       for (int k = 1; k + 1 < corners; ++k)
       {
         const ClipVertex* fan[3] = { &polygon[0], &polygon[k], &polygon[k + 1] };
@@ -598,10 +734,11 @@ void Renderer::RasterizeBand(const Frame& f, int band)
           rt.Key[c] = NearnessKey(!perspective, fan[c]->Clip.w, fan[c]->Depth);
           rt.Corner[c] = glm::vec2(fan[c]->Barycentric);
         }
-        ScanIntoBuffers(rt, t, rowBegin, rowEnd, target);
+        ScanClippedPiece(rt, t, rowBegin, rowEnd, target);
       }
     }
   }
+  flush();
 }
 
 namespace

@@ -3,6 +3,7 @@
 // z-buffer keeps the nearer (and the first on ties), the near plane clips without NaN, Depth
 // is the eye-space distance, and images are bit-identical however the bands are scheduled.
 #include "CoreTest.h"
+#include "Rasterizer.h"
 #include "Renderer.h"
 
 #include <glm/ext/matrix_clip_space.hpp>
@@ -328,6 +329,71 @@ int main()
     CHECK(SameBits(sequential, reversed));
     CHECK(SameBits(sequential, threaded));
     CHECK(AllFinite(sequential));
+  }
+
+  // The renderer's batched scan conversion covers exactly the pixels ScanTriangle covers:
+  // single triangles from slivers to screen-sized, corners off screen, and a soup of triangles
+  // that spans several batches. Identity projection: world x, y map to the image linearly.
+  {
+    const int width = 37, height = 29;
+    auto toWindow = [&](const glm::dvec3& p)
+    { return glm::dvec2((p.x * 1.0 * 0.5 + 0.5) * width, (p.y * 1.0 * 0.5 + 0.5) * height); };
+    Scene flat;
+    flat.View.WorldToClip = glm::dmat4(1.0);
+    flat.View.Parallel = true;
+    flat.View.Position = glm::dvec3(0.0, 0.0, 2.0);
+    flat.Surface = Shiny();
+    RenderSettings small;
+    small.Width = width;
+    small.Height = height;
+    small.Mode = ShadingMode::Flat;
+    std::mt19937 random(20261212);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    std::uniform_int_distribution<int> scale(0, 5);
+    int mismatches = 0, covered = 0;
+    for (int trial = 0; trial < 600; ++trial)
+    {
+      const int count = trial % 3 == 0 ? 150 : 1;
+      TriangleMesh soup;
+      std::vector<int> reference(std::size_t(width) * height, 0);
+      for (int t = 0; t < count; ++t)
+      {
+        // Sizes from a hundredth of a pixel to several images, snapped at times to pixel
+        // centres and edges, so that ties between edge and centre are exercised.
+        const double size = std::pow(10.0, scale(random) - 3.0);
+        const glm::dvec3 centre(unit(random), unit(random), 0.0);
+        glm::dvec2 corners[3];
+        for (int k = 0; k < 3; ++k)
+        {
+          glm::dvec3 p = centre + size * glm::dvec3(unit(random), unit(random), 0.0);
+          if (trial % 2 == 1)
+          {
+            p.x = std::round(p.x * width * 2.0) / (width * 2.0);
+            p.y = std::round(p.y * height * 2.0) / (height * 2.0);
+          }
+          p.z = 0.1 * unit(random);
+          soup.Points.push_back(p);
+          corners[k] = toWindow(p);
+        }
+        soup.Triangles.emplace_back(3 * t, 3 * t + 1, 3 * t + 2);
+        ScanTriangle(corners, 0, height, width,
+          [&](int row, int begin, int end)
+          {
+            for (int column = begin; column < end; ++column)
+              reference[std::size_t(row) * width + column] = 1;
+          });
+      }
+      flat.Mesh = &soup;
+      FrameBuffer frame;
+      renderer.Render(flat, small, frame);
+      for (std::size_t i = 0; i < reference.size(); ++i)
+      {
+        mismatches += int(frame.Mask[i]) != reference[i];
+        covered += reference[i];
+      }
+    }
+    CHECK(covered > 10000);
+    CHECK(mismatches == 0);
   }
   return coretest::Finish();
 }
