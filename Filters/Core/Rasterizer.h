@@ -38,6 +38,17 @@ inline int FirstCentreAtOrAfter(double coordinate, int lowest, int highest)
   return truncated + (static_cast<double>(truncated) < v ? 1 : 0);
 }
 
+/// FirstCentreAtOrAfter as selects, for loops over many triangles where its branch would be
+/// taken at random: the same result for every input (below lowest or NaN: lowest; at or above
+/// highest: highest).
+inline int FirstCentreSelect(double coordinate, double lowest, double highest)
+{
+  const double low = std::max(lowest, coordinate - 0.5);
+  const double v = low < highest ? low : highest;
+  const int truncated = static_cast<int>(v);
+  return truncated + (static_cast<double>(truncated) < v ? 1 : 0);
+}
+
 /// Twice the signed area of a window-space triangle: positive when counter-clockwise (front
 /// facing in VTK's and OpenGL's convention, y up).
 inline double SignedArea2(const glm::dvec2 v[3])

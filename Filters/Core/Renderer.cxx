@@ -562,16 +562,6 @@ struct TriangleBatch
   int Count = 0;
 };
 
-// FirstCentreAtOrAfter as selects: the same result for every input (below lowest or NaN:
-// lowest; at or above highest: highest).
-inline int FirstCentreSelect(double coordinate, double lowest, double highest)
-{
-  const double low = std::max(lowest, coordinate - 0.5);
-  const double v = low < highest ? low : highest;
-  const int truncated = static_cast<int>(v);
-  return truncated + (static_cast<double>(truncated) < v ? 1 : 0);
-}
-
 void SetUpTriangleBatch(TriangleBatch& b, int rowBegin, int rowEnd)
 {
   const double lowest = rowBegin, highest = rowEnd;
