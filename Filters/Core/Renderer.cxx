@@ -923,7 +923,7 @@ struct Renderer::Kernels
     const float* __restrict pz, float* __restrict vx, float* __restrict vy, float* __restrict vz,
     glm::vec3 parallelView)
   {
-    for (std::size_t k = 0; k < count; ++k)
+    for (std::size_t k = 0; k < count; ++k) // [vectorised]: Core.Vectorisation checks it
     {
       const float inverseLength = 1.0f / std::sqrt((nx[k] * nx[k] + ny[k] * ny[k]) + nz[k] * nz[k]);
       nx[k] *= inverseLength;
@@ -968,7 +968,7 @@ struct Renderer::Kernels
     // Local copies: nothing written in the loop can alias them, so they stay in registers.
     const IlluminationModel::PreparedLight local = light;
     const IlluminationModel::SurfaceTerms surface = model.GetSurfaceTerms();
-    for (std::size_t k = 0; k < count; ++k)
+    for (std::size_t k = 0; k < count; ++k) // [vectorised]: Core.Vectorisation checks it
     {
       const glm::vec3 n(nx[k], ny[k], nz[k]);
       const glm::vec3 p(px[k], py[k], pz[k]);
