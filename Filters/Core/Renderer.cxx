@@ -88,6 +88,7 @@ struct Renderer::Frame
   const std::vector<glm::vec3>* Normals; // model-space vertex normals; null for flat shading
   glm::dmat4 ModelToClip;
   glm::dmat3 NormalMatrix;
+  bool IdentityModel; // the common case: no actor transform
   IlluminationModel Model;
   glm::vec3 ParallelViewVector; // towards the viewer
   int Bands;
@@ -109,6 +110,28 @@ struct Renderer::Frame
   float Shade(const glm::vec3& p, const glm::vec3& n) const
   {
     return this->Model.Evaluate(p, n, this->ViewVector(p));
+  }
+
+  /// Vertex i in clip coordinates, relative to the eye in world coordinates, and its depth
+  /// along the view direction: computed once per vertex per frame, and again for the corners
+  /// of a triangle being clipped (the same operations, so the same values).
+  struct Projected
+  {
+    glm::dvec4 Clip;
+    glm::dvec3 EyeRelative;
+    float Depth;
+  };
+  Projected Project(std::size_t i) const
+  {
+    const glm::dvec3& p = this->Input->Mesh->Points[i];
+    const glm::dvec4 point(p, 1.0);
+    Projected out;
+    out.Clip = this->ModelToClip * point;
+    // Lighting happens relative to the eye, in double until the difference is small.
+    const glm::dvec3 world = this->IdentityModel ? p : glm::dvec3(this->Input->ModelMatrix * point);
+    out.EyeRelative = world - this->Input->View.Position;
+    out.Depth = static_cast<float>(glm::dot(out.EyeRelative, this->Input->View.ViewDirection));
+    return out;
   }
 
   glm::vec3 WorldFacetNormal(const glm::u32vec3& t) const
@@ -162,6 +185,7 @@ bool Renderer::Render(
   f.Output = &frame;
   f.ModelToClip = input.View.WorldToClip * input.ModelMatrix;
   f.NormalMatrix = glm::transpose(glm::inverse(glm::dmat3(input.ModelMatrix)));
+  f.IdentityModel = input.ModelMatrix == glm::dmat4(1.0);
   f.Model = IlluminationModel(input.Surface, input.Lights, input.View.Position);
   f.ParallelViewVector = SafeNormalize(-input.View.ViewDirection);
   f.Bands = (settings.Height + kBandHeight - 1) / kBandHeight;
@@ -261,35 +285,27 @@ void Renderer::SetUpVertices(const Frame& f)
   const Camera& camera = f.Input->View;
   const std::size_t count = mesh.Points.size();
   const bool gouraud = f.Settings->Mode == ShadingMode::Gouraud;
-  this->VertexClip.resize(count);
-  this->VertexDepth.resize(count);
   this->VertexRaster.resize(count);
   this->VertexShading.resize(count);
   const int width = f.Settings->Width;
   const int height = f.Settings->Height;
-  const bool identityModel = f.Input->ModelMatrix == glm::dmat4(1.0); // the common case
+  const bool identityModel = f.IdentityModel;
 
   this->For(count,
     [&](std::size_t begin, std::size_t end)
     {
       for (std::size_t i = begin; i < end; ++i)
       {
-        const glm::dvec4 point(mesh.Points[i], 1.0);
-        const glm::dvec4 clip = f.ModelToClip * point;
-        // Lighting happens relative to the eye, in double until the difference is small.
-        const glm::dvec3 world =
-          identityModel ? mesh.Points[i] : glm::dvec3(f.Input->ModelMatrix * point);
-        const glm::dvec3 eyeRelative = world - camera.Position;
+        const Frame::Projected projected = f.Project(i);
+        const glm::dvec4& clip = projected.Clip;
         const std::uint32_t outcode = DepthOutcode(clip);
-        const float depth = static_cast<float>(glm::dot(eyeRelative, camera.ViewDirection));
         // Only vertices between the near and far planes are ever keyed (the others belong to
         // clipped triangles, keyed per clipped corner); their w >= near > 0.
-        const float key = outcode == 0 ? NearnessKey(camera.Parallel, clip.w, depth) : 0.0f;
-        this->VertexClip[i] = clip;
-        this->VertexDepth[i] = depth;
+        const float key =
+          outcode == 0 ? NearnessKey(camera.Parallel, clip.w, projected.Depth) : 0.0f;
         this->VertexRaster[i] = { ToWindow(clip, width, height), key, outcode };
         ShadingVertex& shading = this->VertexShading[i];
-        shading.EyePosition = glm::vec3(eyeRelative);
+        shading.EyePosition = glm::vec3(projected.EyeRelative);
         shading.Normal = glm::vec3(0.0f);
         shading.Key = key;
         shading.Intensity = 0.0f;
@@ -311,15 +327,19 @@ void Renderer::SetUpVertices(const Frame& f)
 namespace
 {
 
-// The clipped polygon of a triangle whose corners straddle the near or far plane.
-int ClipToPolygon(const glm::u32vec3& t, const std::vector<glm::dvec4>& clip,
-  const std::vector<float>& depth, ClipVertex polygon[kMaxClippedVertices])
+// The clipped polygon of a triangle whose corners straddle the near or far plane, from its
+// corners projected again (rare: not worth keeping every vertex's clip coordinates).
+// project(i) is Frame::Project.
+template <class Project>
+int ClipToPolygon(
+  const Project& project, const glm::u32vec3& t, ClipVertex polygon[kMaxClippedVertices])
 {
   ClipVertex corners[3];
   const glm::dvec2 identity[3] = { { 0.0, 0.0 }, { 1.0, 0.0 }, { 0.0, 1.0 } };
   for (int k = 0; k < 3; ++k)
   {
-    corners[k] = { clip[t[k]], double(depth[t[k]]), identity[k] };
+    const auto projected = project(t[k]);
+    corners[k] = { projected.Clip, double(projected.Depth), identity[k] };
   }
   return ClipTriangleNearFar(corners, polygon);
 }
@@ -372,7 +392,7 @@ void Renderer::BinTriangles(const Frame& f, RenderStats& stats)
           {
             ++this->ChunkClipped[chunk];
             ClipVertex polygon[kMaxClippedVertices];
-            corners = ClipToPolygon(tri, this->VertexClip, this->VertexDepth, polygon);
+            corners = ClipToPolygon([&f](std::size_t i) { return f.Project(i); }, tri, polygon);
             for (int k = 0; k < corners; ++k)
             {
               window[k] = ToWindow(polygon[k].Clip, width, height);
@@ -714,7 +734,7 @@ void Renderer::RasterizeBand(const Frame& f, int band)
       // Clipped: the polygon is re-derived here exactly as when binning (same operations, same
       // result) and fanned into triangles that carry their corners' input barycentrics.
       ClipVertex polygon[kMaxClippedVertices];
-      const int corners = ClipToPolygon(tri, this->VertexClip, this->VertexDepth, polygon);
+      const int corners = ClipToPolygon([&f](std::size_t i) { return f.Project(i); }, tri, polygon);
       for (int k = 1; k + 1 < corners; ++k)
       {
         const ClipVertex* fan[3] = { &polygon[0], &polygon[k], &polygon[k + 1] };

@@ -153,8 +153,6 @@ private:
   };
   std::vector<RasterVertex> VertexRaster;
   std::vector<ShadingVertex> VertexShading;
-  std::vector<glm::dvec4> VertexClip; // clip coordinates and depth: clipping only
-  std::vector<float> VertexDepth;
   std::vector<glm::vec3> FallbackNormals; // when the mesh has none
 
   // Visibility buffer: each pixel's nearness key (1/w, or -depth under parallel projection;
