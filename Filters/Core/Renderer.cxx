@@ -240,10 +240,12 @@ bool Renderer::Render(
   this->For(std::size_t(f.Bands),
     [&](std::size_t begin, std::size_t end)
     {
+      std::unique_ptr<Scratch> scratch = this->AcquireScratch();
       for (std::size_t band = begin; band < end; ++band)
       {
-        this->RasterizeBand(f, int(band));
+        this->RasterizeBand(f, *scratch, int(band));
       }
+      this->ReleaseScratch(std::move(scratch));
     });
   progress(0.7);
   const Clock::time_point rasterized = Clock::now();
@@ -251,10 +253,12 @@ bool Renderer::Render(
   this->For(std::size_t(f.Bands),
     [&](std::size_t begin, std::size_t end)
     {
+      std::unique_ptr<Scratch> scratch = this->AcquireScratch();
       for (std::size_t band = begin; band < end; ++band)
       {
-        shadedPerBand[band] = this->ShadeBand(f, int(band));
+        shadedPerBand[band] = this->ShadeBand(f, *scratch, int(band));
       }
+      this->ReleaseScratch(std::move(scratch));
     });
   progress(1.0);
   const Clock::time_point shaded = Clock::now();
@@ -319,7 +323,9 @@ void Renderer::SetUpVertices(const Frame& f)
       {
         // Lit with the normal as given: right for every front-facing triangle. Back-facing ones
         // under two-sided lighting relight their corners with flipped normals when they show.
-        this->LightVertices(f, begin, end);
+        std::unique_ptr<Scratch> scratch = this->AcquireScratch();
+        this->LightVertices(f, *scratch, begin, end);
+        this->ReleaseScratch(std::move(scratch));
       }
     });
 }
@@ -669,88 +675,6 @@ void ScanTriangleBatch(const TriangleBatch& b, const RasterTarget& target)
 
 } // namespace
 
-void Renderer::RasterizeBand(const Frame& f, int band)
-{
-  const int width = f.Settings->Width;
-  const int height = f.Settings->Height;
-  const int rowBegin = band * kBandHeight;
-  const int rowEnd = std::min(height, rowBegin + kBandHeight);
-  // Only the keys the last frame touched are cleared: a pixel whose key stays -inf is
-  // background, whatever its stale triangle and weights say.
-  for (int row = rowBegin; row < rowEnd; ++row)
-  {
-    const auto rowStart = this->PixelKey.begin() + std::ptrdiff_t(row) * width;
-    std::fill(rowStart + this->RowFirst[row],
-      rowStart + std::max(this->RowLast[row], this->RowFirst[row]),
-      -std::numeric_limits<float>::infinity());
-    this->RowFirst[row] = width;
-    this->RowLast[row] = 0;
-  }
-  const bool perspective = !f.Input->View.Parallel;
-  const RasterTarget target{ width, this->PixelKey.data(), this->PixelTriangle.data(),
-    this->PixelWeights.data(), this->RowFirst.data(), this->RowLast.data(), perspective,
-    f.Settings->Interpolate == Interpolation::PerspectiveCorrect };
-  const TriangleMesh& mesh = *f.Input->Mesh;
-  thread_local TriangleBatch batch;
-  batch.Count = 0;
-  auto flush = [&]()
-  {
-    SetUpTriangleBatch(batch, rowBegin, rowEnd);
-    ScanTriangleBatch(batch, target);
-    batch.Count = 0;
-  };
-
-  // Triangles are drawn in input order (ties keep the first drawn): a clipped one flushes the
-  // batch before it is scanned.
-  for (std::size_t chunk = 0; chunk < f.Chunks; ++chunk)
-  {
-    for (std::uint32_t t : this->Bins[chunk][band])
-    {
-      const glm::u32vec3& tri = mesh.Triangles[t];
-      const RasterVertex& v0 = this->VertexRaster[tri[0]];
-      const RasterVertex& v1 = this->VertexRaster[tri[1]];
-      const RasterVertex& v2 = this->VertexRaster[tri[2]];
-      if ((v0.Outcode | v1.Outcode | v2.Outcode) == 0)
-      {
-        const int k = batch.Count++;
-        batch.X0[k] = v0.Window.x;
-        batch.Y0[k] = v0.Window.y;
-        batch.X1[k] = v1.Window.x;
-        batch.Y1[k] = v1.Window.y;
-        batch.X2[k] = v2.Window.x;
-        batch.Y2[k] = v2.Window.y;
-        batch.Key0[k] = v0.Key;
-        batch.Key1[k] = v1.Key;
-        batch.Key2[k] = v2.Key;
-        batch.Id[k] = t;
-        if (batch.Count == TriangleBatch::kSize)
-        {
-          flush();
-        }
-        continue;
-      }
-      flush();
-      RasterTriangle rt;
-      // Clipped: the polygon is re-derived here exactly as when binning (same operations, same
-      // result) and fanned into triangles that carry their corners' input barycentrics.
-      ClipVertex polygon[kMaxClippedVertices];
-      const int corners = ClipToPolygon([&f](std::size_t i) { return f.Project(i); }, tri, polygon);
-      for (int k = 1; k + 1 < corners; ++k)
-      {
-        const ClipVertex* fan[3] = { &polygon[0], &polygon[k], &polygon[k + 1] };
-        for (int c = 0; c < 3; ++c)
-        {
-          rt.Window[c] = ToWindow(fan[c]->Clip, width, height);
-          rt.Key[c] = NearnessKey(!perspective, fan[c]->Clip.w, fan[c]->Depth);
-          rt.Corner[c] = glm::vec2(fan[c]->Barycentric);
-        }
-        ScanClippedPiece(rt, t, rowBegin, rowEnd, target);
-      }
-    }
-  }
-  flush();
-}
-
 namespace
 {
 
@@ -809,6 +733,98 @@ constexpr std::size_t kMinSetupCache = 256;
 constexpr std::size_t kMaxSetupCache = 1 << 16;
 
 } // namespace
+
+struct Renderer::Scratch
+{
+  TriangleBatch Triangles;
+  PixelBatch Batch; // shading rows, lighting Gouraud's vertices
+  // The set-up cache only grows and is never cleared: each band shading has a generation of
+  // its own, and entries of other generations are stale.
+  std::vector<TriangleSetup> Cache;
+  std::uint64_t Generation = 0;
+};
+
+void Renderer::RasterizeBand(const Frame& f, Scratch& scratch, int band)
+{
+  const int width = f.Settings->Width;
+  const int height = f.Settings->Height;
+  const int rowBegin = band * kBandHeight;
+  const int rowEnd = std::min(height, rowBegin + kBandHeight);
+  // Only the keys the last frame touched are cleared: a pixel whose key stays -inf is
+  // background, whatever its stale triangle and weights say.
+  for (int row = rowBegin; row < rowEnd; ++row)
+  {
+    const auto rowStart = this->PixelKey.begin() + std::ptrdiff_t(row) * width;
+    std::fill(rowStart + this->RowFirst[row],
+      rowStart + std::max(this->RowLast[row], this->RowFirst[row]),
+      -std::numeric_limits<float>::infinity());
+    this->RowFirst[row] = width;
+    this->RowLast[row] = 0;
+  }
+  const bool perspective = !f.Input->View.Parallel;
+  const RasterTarget target{ width, this->PixelKey.data(), this->PixelTriangle.data(),
+    this->PixelWeights.data(), this->RowFirst.data(), this->RowLast.data(), perspective,
+    f.Settings->Interpolate == Interpolation::PerspectiveCorrect };
+  const TriangleMesh& mesh = *f.Input->Mesh;
+  TriangleBatch& batch = scratch.Triangles;
+  batch.Count = 0;
+  auto flush = [&]()
+  {
+    SetUpTriangleBatch(batch, rowBegin, rowEnd);
+    ScanTriangleBatch(batch, target);
+    batch.Count = 0;
+  };
+
+  // Triangles are drawn in input order (ties keep the first drawn): a clipped one flushes the
+  // batch before it is scanned.
+  for (std::size_t chunk = 0; chunk < f.Chunks; ++chunk)
+  {
+    for (std::uint32_t t : this->Bins[chunk][band])
+    {
+      const glm::u32vec3& tri = mesh.Triangles[t];
+      const RasterVertex& v0 = this->VertexRaster[tri[0]];
+      const RasterVertex& v1 = this->VertexRaster[tri[1]];
+      const RasterVertex& v2 = this->VertexRaster[tri[2]];
+      if ((v0.Outcode | v1.Outcode | v2.Outcode) == 0)
+      {
+        const int k = batch.Count++;
+        batch.X0[k] = v0.Window.x;
+        batch.Y0[k] = v0.Window.y;
+        batch.X1[k] = v1.Window.x;
+        batch.Y1[k] = v1.Window.y;
+        batch.X2[k] = v2.Window.x;
+        batch.Y2[k] = v2.Window.y;
+        batch.Key0[k] = v0.Key;
+        batch.Key1[k] = v1.Key;
+        batch.Key2[k] = v2.Key;
+        batch.Id[k] = t;
+        if (batch.Count == TriangleBatch::kSize)
+        {
+          flush();
+        }
+        continue;
+      }
+      flush();
+      RasterTriangle rt;
+      // Clipped: the polygon is re-derived here exactly as when binning (same operations, same
+      // result) and fanned into triangles that carry their corners' input barycentrics.
+      ClipVertex polygon[kMaxClippedVertices];
+      const int corners = ClipToPolygon([&f](std::size_t i) { return f.Project(i); }, tri, polygon);
+      for (int k = 1; k + 1 < corners; ++k)
+      {
+        const ClipVertex* fan[3] = { &polygon[0], &polygon[k], &polygon[k + 1] };
+        for (int c = 0; c < 3; ++c)
+        {
+          rt.Window[c] = ToWindow(fan[c]->Clip, width, height);
+          rt.Key[c] = NearnessKey(!perspective, fan[c]->Clip.w, fan[c]->Depth);
+          rt.Corner[c] = glm::vec2(fan[c]->Barycentric);
+        }
+        ScanClippedPiece(rt, t, rowBegin, rowEnd, target);
+      }
+    }
+  }
+  flush();
+}
 
 // The per-pixel kernels. Everything a scene does not need is decided before the pixel loop:
 // the mode, the interpolation, the projection, and for Phong with one light its kind.
@@ -1248,20 +1264,32 @@ std::string Renderer::KernelName(const Frame& f)
   return name;
 }
 
-namespace
-{
-// Each thread's batch, for shading rows and for lighting Gouraud's vertices.
-PixelBatch& ThreadBatch()
-{
-  thread_local PixelBatch batch;
-  return batch;
-}
-} // namespace
+Renderer::~Renderer() = default;
 
-void Renderer::LightVertices(const Frame& f, std::size_t begin, std::size_t end)
+std::unique_ptr<Renderer::Scratch> Renderer::AcquireScratch()
+{
+  {
+    std::lock_guard<std::mutex> lock(this->ScratchMutex);
+    if (!this->SpareScratch.empty())
+    {
+      std::unique_ptr<Scratch> scratch = std::move(this->SpareScratch.back());
+      this->SpareScratch.pop_back();
+      return scratch;
+    }
+  }
+  return std::make_unique<Scratch>();
+}
+
+void Renderer::ReleaseScratch(std::unique_ptr<Scratch> scratch)
+{
+  std::lock_guard<std::mutex> lock(this->ScratchMutex);
+  this->SpareScratch.push_back(std::move(scratch));
+}
+
+void Renderer::LightVertices(const Frame& f, Scratch& scratch, std::size_t begin, std::size_t end)
 {
   constexpr std::size_t kBlock = 256;
-  PixelBatch& batch = ThreadBatch();
+  PixelBatch& batch = scratch.Batch;
   batch.Reserve(kBlock);
   batch.ParallelView = f.ParallelViewVector;
   const bool parallel = f.Input->View.Parallel;
@@ -1293,16 +1321,13 @@ void Renderer::LightVertices(const Frame& f, std::size_t begin, std::size_t end)
   }
 }
 
-std::size_t Renderer::ShadeBand(const Frame& f, int band)
+std::size_t Renderer::ShadeBand(const Frame& f, Scratch& scratch, int band)
 {
   const int width = f.Settings->Width;
   const int rowBegin = band * kBandHeight;
   const int rowEnd = std::min(f.Settings->Height, rowBegin + kBandHeight);
-  // The cache lives with the thread and only grows: no allocation per band once it is big
-  // enough, and no clearing either, as each band shading has a generation of its own.
-  thread_local std::vector<TriangleSetup> cache;
-  thread_local std::uint64_t generation = 0;
-  PixelBatch& batch = ThreadBatch();
+  std::vector<TriangleSetup>& cache = scratch.Cache;
+  PixelBatch& batch = scratch.Batch;
   batch.Reserve(std::size_t(width));
   batch.ParallelView = f.ParallelViewVector;
   std::size_t binned = 0;
@@ -1320,7 +1345,7 @@ std::size_t Renderer::ShadeBand(const Frame& f, int band)
     cache.resize(entries);
   }
   const Kernels::Context context{ this, &f, f.Input->Mesh, cache.data(), &batch, entries - 1,
-    ++generation, f.Output->IntensityData(), f.Output->DepthData(), f.Output->MaskData(),
+    ++scratch.Generation, f.Output->IntensityData(), f.Output->DepthData(), f.Output->MaskData(),
     f.Settings->Background, f.Settings->ClampIntensity };
   const Kernels::RowShader shader = Kernels::Choose(f, f.Settings->GeneralKernel, nullptr);
   return shader(context, rowBegin, rowEnd);

@@ -27,6 +27,8 @@
 #include <glm/vec4.hpp>
 
 #include <functional>
+#include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -105,6 +107,9 @@ class Renderer
 {
 public:
   Renderer();
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
   void SetParallelFor(ParallelFor parallelFor, int threads);
 
   /// Renders the scene; returns false (frame buffer untouched) on an invalid image size.
@@ -125,11 +130,19 @@ public:
 private:
   struct Frame;
   struct Kernels;
+  struct Scratch;
   void SetUpVertices(const Frame& f);
-  void LightVertices(const Frame& f, std::size_t begin, std::size_t end);
+  void LightVertices(const Frame& f, Scratch& scratch, std::size_t begin, std::size_t end);
   void BinTriangles(const Frame& f, RenderStats& stats);
-  void RasterizeBand(const Frame& f, int band);
-  std::size_t ShadeBand(const Frame& f, int band);
+  void RasterizeBand(const Frame& f, Scratch& scratch, int band);
+  std::size_t ShadeBand(const Frame& f, Scratch& scratch, int band);
+  // Working memory of one task that runs concurrently with others (set-up caches, batches),
+  // lent out and returned per task and kept between frames: nothing large is allocated per
+  // frame, whether or not the thread library reuses its threads.
+  std::unique_ptr<Scratch> AcquireScratch();
+  void ReleaseScratch(std::unique_ptr<Scratch> scratch);
+  std::mutex ScratchMutex;
+  std::vector<std::unique_ptr<Scratch>> SpareScratch;
   static std::string KernelName(const Frame& f);
 
   ParallelFor For;
