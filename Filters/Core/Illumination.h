@@ -124,7 +124,9 @@ public:
     float specular;
     float shininess;
   };
-  template <bool Positional, bool Attenuated, bool Spot, bool Specular>
+  /// Scalar: return early where the light does not reach (the same value, 0, sooner); a
+  /// vectorised loop must not branch.
+  template <bool Positional, bool Attenuated, bool Spot, bool Specular, bool Scalar = false>
   static float LightTerm(const PreparedLight& light, const SurfaceTerms& surface,
     const glm::vec3& p, const glm::vec3& n, const glm::vec3& v);
 
@@ -222,7 +224,7 @@ SCANSHADE_ALWAYS_INLINE float PowUnit(float x, float t)
   return x > 0.0f ? power : powerOfZero;
 }
 
-template <bool Positional, bool Attenuated, bool Spot, bool Specular>
+template <bool Positional, bool Attenuated, bool Spot, bool Specular, bool Scalar>
 SCANSHADE_ALWAYS_INLINE float IlluminationModel::LightTerm(const PreparedLight& light,
   const SurfaceTerms& surface, const glm::vec3& p, const glm::vec3& n, const glm::vec3& v)
 {
@@ -255,6 +257,13 @@ SCANSHADE_ALWAYS_INLINE float IlluminationModel::LightTerm(const PreparedLight& 
   }
   const float ns = glm::dot(n, s);
   lit = lit && ns > 0.0f; // no diffuse and no highlight through the back of the surface
+  if constexpr (Scalar)
+  {
+    if (!lit)
+    {
+      return 0.0f;
+    }
+  }
   float term = surface.diffuse * ns;
   if (Specular)
   {
@@ -277,7 +286,7 @@ inline float IlluminationModel::Evaluate(
     intensity += this->DispatchLight(light,
       [&](auto positional, auto attenuated, auto spot, auto specular)
       {
-        return LightTerm<positional(), attenuated(), spot(), specular()>(
+        return LightTerm<positional(), attenuated(), spot(), specular(), true>(
           light, this->GetSurfaceTerms(), p, n, v);
       });
   }
