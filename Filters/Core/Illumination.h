@@ -113,10 +113,6 @@ public:
     return specular ? body(Yes{}, No{}, No{}, Yes{}) : body(Yes{}, No{}, No{}, No{});
   }
 
-  /// One light's Ii * att * [kd n.s + ks (v.r)^t] at eye-relative point p, unit normal n, unit
-  /// view vector v. The flags must equal the light's kind (DispatchLight); the body has no
-  /// data-dependent branch, so a loop of it over arrays of points vectorises and every lane
-  /// computes what the scalar call computes, bit for bit.
   /// The surface's kd, ks and t, as LightTerm takes them.
   struct SurfaceTerms
   {
@@ -124,8 +120,12 @@ public:
     float specular;
     float shininess;
   };
-  /// Scalar: return early where the light does not reach (the same value, 0, sooner); a
-  /// vectorised loop must not branch.
+
+  /// One light's Ii * att * [kd n.s + ks (v.r)^t] at eye-relative point p, unit normal n, unit
+  /// view vector v. The flags must equal the light's kind (DispatchLight); the body has no
+  /// data-dependent branch, so a loop of it over arrays of points vectorises and every lane
+  /// computes what the scalar call computes, bit for bit. Scalar: return early where the light
+  /// does not reach (the same value, 0, sooner); a vectorised loop must not branch.
   template <bool Positional, bool Attenuated, bool Spot, bool Specular, bool Scalar = false>
   static float LightTerm(const PreparedLight& light, const SurfaceTerms& surface,
     const glm::vec3& p, const glm::vec3& n, const glm::vec3& v);

@@ -471,79 +471,27 @@ struct RasterTarget
   bool PerspectiveWeights; // attributes interpolated perspective-correctly
 };
 
-void ScanClippedPiece(
-  const RasterTriangle& rt, std::uint32_t id, int rowBegin, int rowEnd, const RasterTarget& target)
+// A triangle's weight and key planes in the image, about its corner 0.
+struct SpanPlanes
 {
-  const double area2 = SignedArea2(rt.Window);
-  if (!(area2 != 0.0) || !std::isfinite(area2))
-  {
-    return; // zero area in the image: no pixel centre to cover
-  }
-  // Screen-space barycentric weights of the piece as plane equations about its corner 0.
-  const glm::dvec2& origin = rt.Window[0];
-  const double inverseArea2 = 1.0 / area2;
-  const double b1x = (rt.Window[2].y - origin.y) * inverseArea2;
-  const double b1y = -(rt.Window[2].x - origin.x) * inverseArea2;
-  const double b2x = -(rt.Window[1].y - origin.y) * inverseArea2;
-  const double b2y = (rt.Window[1].x - origin.x) * inverseArea2;
-  const float k0 = rt.Key[0], k10 = rt.Key[1] - rt.Key[0], k20 = rt.Key[2] - rt.Key[0];
-  const float q1 = rt.Key[1], q2 = rt.Key[2];
-  const glm::vec2 c0 = rt.Corner[0], c10 = rt.Corner[1] - c0, c20 = rt.Corner[2] - c0;
-  const std::uint32_t stored = id | Renderer::kClippedBit;
+  double OriginX, OriginY;
+  double B1x, B1y, B2x, B2y; // screen weights of corners 1 and 2: w = b.x dx + b.y dy
+  float K0, K10, K20;        // nearness key at corner 0, and its steps to corners 1 and 2
+};
 
-  ScanTriangle(rt.Window, rowBegin, rowEnd, target.Width,
-    [&](int row, int columnBegin, int columnEnd)
-    {
-      const double dy = row + 0.5 - origin.y;
-      const double dx = columnBegin + 0.5 - origin.x;
-      const float b1Start = static_cast<float>(b1x * dx + b1y * dy);
-      const float b2Start = static_cast<float>(b2x * dx + b2y * dy);
-      const float b1Step = static_cast<float>(b1x);
-      const float b2Step = static_cast<float>(b2x);
-      target.RowFirst[row] = std::min(target.RowFirst[row], columnBegin);
-      target.RowLast[row] = std::max(target.RowLast[row], columnEnd);
-      const std::size_t rowOffset = std::size_t(row) * target.Width;
-      float* keyRow = target.Key + rowOffset;
-      std::uint32_t* triangleRow = target.Triangle + rowOffset;
-      glm::vec2* weightRow = target.Weights + rowOffset;
-      for (int column = columnBegin; column < columnEnd; ++column)
-      {
-        const float k = static_cast<float>(column - columnBegin);
-        const float b1 = b1Start + k * b1Step;
-        const float b2 = b2Start + k * b2Step;
-        const float key = k0 + b1 * k10 + b2 * k20;
-        if (key > keyRow[column])
-        {
-          keyRow[column] = key;
-          triangleRow[column] = stored;
-          // Rare: the piece's weights are resolved now and mapped into the input triangle.
-          glm::vec2 weights(b1, b2);
-          if (target.Perspective && target.PerspectiveWeights)
-          {
-            weights.x = b1 * q1 / key;
-            weights.y = b2 * q2 / key;
-          }
-          weights.x = ClampWeight(weights.x, 1.0f);
-          weights.y = ClampWeight(weights.y, 1.0f - weights.x);
-          weightRow[column] = c0 + weights.x * c10 + weights.y * c20;
-        }
-      }
-    });
-}
-
-// One span of an unclipped triangle: each pixel's weights are the span start plus k steps
-// (no error accumulates along a span, and the value depends only on the pixel), its key the
-// plane of nearness keys; the z-test keeps the strictly nearer (ties keep the first drawn).
-inline void ScanUnclippedSpan(const RasterTarget& target, int row, int columnBegin, int columnEnd,
-  double originX, double originY, double b1x, double b1y, double b2x, double b2y, float k0,
-  float k10, float k20, std::uint32_t stored)
+// One span: each pixel's weights are the span start plus k steps (no error accumulates along a
+// span, and the value depends only on the pixel), its key from the key plane; the z-test keeps
+// the strictly nearer (ties keep the first drawn), and stores weights(b1, b2, key).
+template <class WeightsOf>
+SCANSHADE_ALWAYS_INLINE void ScanSpan(const RasterTarget& target, int row, int columnBegin,
+  int columnEnd, const SpanPlanes& p, std::uint32_t stored, WeightsOf&& weightsOf)
 {
-  const double dy = row + 0.5 - originY;
-  const double dx = columnBegin + 0.5 - originX;
-  const float b1Start = static_cast<float>(b1x * dx + b1y * dy);
-  const float b2Start = static_cast<float>(b2x * dx + b2y * dy);
-  const float b1Step = static_cast<float>(b1x);
-  const float b2Step = static_cast<float>(b2x);
+  const double dy = row + 0.5 - p.OriginY;
+  const double dx = columnBegin + 0.5 - p.OriginX;
+  const float b1Start = static_cast<float>(p.B1x * dx + p.B1y * dy);
+  const float b2Start = static_cast<float>(p.B2x * dx + p.B2y * dy);
+  const float b1Step = static_cast<float>(p.B1x);
+  const float b2Step = static_cast<float>(p.B2x);
   target.RowFirst[row] = std::min(target.RowFirst[row], columnBegin);
   target.RowLast[row] = std::max(target.RowLast[row], columnEnd);
   const std::size_t rowOffset = std::size_t(row) * target.Width;
@@ -555,14 +503,57 @@ inline void ScanUnclippedSpan(const RasterTarget& target, int row, int columnBeg
     const float k = static_cast<float>(column - columnBegin);
     const float b1 = b1Start + k * b1Step;
     const float b2 = b2Start + k * b2Step;
-    const float key = k0 + b1 * k10 + b2 * k20;
+    const float key = p.K0 + b1 * p.K10 + b2 * p.K20;
     if (key > keyRow[column])
     {
       keyRow[column] = key;
       triangleRow[column] = stored;
-      weightRow[column] = glm::vec2(b1, b2);
+      weightRow[column] = weightsOf(b1, b2, key);
     }
   }
+}
+
+// Screen weights as they are: shading divides them by w.
+inline glm::vec2 ScreenWeights(float b1, float b2, float)
+{
+  return { b1, b2 };
+}
+
+void ScanClippedPiece(
+  const RasterTriangle& rt, std::uint32_t id, int rowBegin, int rowEnd, const RasterTarget& target)
+{
+  const double area2 = SignedArea2(rt.Window);
+  if (!(area2 != 0.0) || !std::isfinite(area2))
+  {
+    return; // zero area in the image: no pixel centre to cover
+  }
+  const glm::dvec2& origin = rt.Window[0];
+  const double inverseArea2 = 1.0 / area2;
+  const SpanPlanes planes{ origin.x, origin.y, (rt.Window[2].y - origin.y) * inverseArea2,
+    -(rt.Window[2].x - origin.x) * inverseArea2, -(rt.Window[1].y - origin.y) * inverseArea2,
+    (rt.Window[1].x - origin.x) * inverseArea2, rt.Key[0], rt.Key[1] - rt.Key[0],
+    rt.Key[2] - rt.Key[0] };
+  const float q1 = rt.Key[1], q2 = rt.Key[2];
+  const glm::vec2 c0 = rt.Corner[0], c10 = rt.Corner[1] - c0, c20 = rt.Corner[2] - c0;
+  // The piece's weights are resolved now (rare) and mapped into the input triangle.
+  auto inputWeights = [&](float b1, float b2, float key)
+  {
+    glm::vec2 weights(b1, b2);
+    if (target.Perspective && target.PerspectiveWeights)
+    {
+      weights.x = b1 * q1 / key;
+      weights.y = b2 * q2 / key;
+    }
+    weights.x = ClampWeight(weights.x, 1.0f);
+    weights.y = ClampWeight(weights.y, 1.0f - weights.x);
+    return c0 + weights.x * c10 + weights.y * c20;
+  };
+  ScanTriangle(rt.Window, rowBegin, rowEnd, target.Width,
+    [&](int row, int columnBegin, int columnEnd)
+    {
+      ScanSpan(
+        target, row, columnBegin, columnEnd, planes, id | Renderer::kClippedBit, inputWeights);
+    });
 }
 
 // Unclipped triangles of a band, scan-converted kSize at a time in two passes. The first sets
@@ -657,8 +648,10 @@ void ScanTriangleBatch(const TriangleBatch& b, const RasterTarget& target)
         const int columnEnd = FirstCentreAtOrAfter(left ? xLong : xShort, 0, target.Width);
         if (columnBegin < columnEnd)
         {
-          ScanUnclippedSpan(target, row, columnBegin, columnEnd, b.X0[k], b.Y0[k], b.B1x[k],
-            b.B1y[k], b.B2x[k], b.B2y[k], b.Key0[k], b.Key10[k], b.Key20[k], b.Stored[k]);
+          // The planes are read only for a row that has a span: most triangles have none.
+          const SpanPlanes planes{ b.X0[k], b.Y0[k], b.B1x[k], b.B1y[k], b.B2x[k], b.B2y[k],
+            b.Key0[k], b.Key10[k], b.Key20[k] };
+          ScanSpan(target, row, columnBegin, columnEnd, planes, b.Stored[k], ScreenWeights);
         }
       }
     };
