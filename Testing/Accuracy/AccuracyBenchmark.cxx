@@ -308,8 +308,9 @@ int main(int argc, char* argv[])
      << "for the slowest, 3 times as many below 20 ms); VTK's time is `Render()` + `glFinish`, "
         "without the read-back. Load average (1 min) at the start "
      << loadStart << ", at the end " << LoadAverage()
-     << ": on this 2-core machine other builds were running, so times are noisy (a few ms at "
-        "the small sizes). vtkProperty clamps SpecularPower to 128: VTK's rows for t = 200 are "
+     << " (the sweep's own threads keep it near 2 on this 2-core machine, and the 1-minute average "
+        "lags: a start well above 1 means other work was running, and times are then noisy). "
+        "vtkProperty clamps SpecularPower to 128: VTK's rows for t = 200 are "
         "rendered with t = 128 and plateau at that model difference.\n\n"
      << "Scenes: a unit sphere (UV mesh, 2m x m cells), a torus (R = 1, r = 0.4, 2m x m cells), "
         "the displaced plane z = 0.06 sin(3 pi x) on [-1,1]^2 (2m x m cells); vertices on the "
