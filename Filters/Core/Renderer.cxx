@@ -562,7 +562,8 @@ void ScanClippedPiece(
 // chain of one triangle's set-up (two divisions, three roundings to rows) overlaps with the
 // others' instead of stalling each triangle in turn. The second walks rows and spans exactly
 // as ScanTriangle does, from those values. Every value is computed by the same operations as
-// ScanTriangle and ScanIntoBuffers compute it, so coverage and weights are bit-identical.
+// ScanTriangle computes it, so coverage and weights are bit-identical to scanning each
+// triangle alone (Core.Renderer checks the coverage against ScanTriangle's).
 struct TriangleBatch
 {
   static constexpr int kSize = 64;

@@ -3,15 +3,17 @@
 // representation and the command line all call Renderer::Render.
 //
 // Stages, each timed:
-//  1. setup     per vertex: clip coordinates (double), window coordinates, eye-relative position,
-//               depth; world normals (Gouraud, Phong) and the lit intensity (Gouraud: each shared
-//               vertex is lit once).
+//  1. setup     per vertex: clip and window coordinates (double), nearness key, eye-relative
+//               position, world normal (Gouraud, Phong), in one record for scan conversion and
+//               one for shading set-up; Gouraud lights each shared vertex once, in batches.
 //  2. binning   triangles sorted into horizontal bands of rows by their y-range, in input order.
-//  3. raster    per band: each triangle's edges walked scanline by scanline; along each span the
-//               depth and the two barycentric weights are interpolated (span start + k * step)
-//               and the z-test keeps the nearer (ties keep the first cell drawn).
+//  3. raster    per band: triangles set up 64 at a time (the set-up chains overlap), then each
+//               one's edges walked scanline by scanline; along each span the nearness key and
+//               the two barycentric weights are interpolated (span start + k * step) and the
+//               z-test keeps the nearer (ties keep the first cell drawn).
 //  4. shading   per band: each covered pixel is shaded once, from the triangle that won it and
-//               its interpolated weights.
+//               its interpolated weights; Phong lights a row's pixels together in vectorised
+//               loops.
 // Bands are independent and each pixel's arithmetic depends only on its triangle and position,
 // never on how bands are shared among threads: images are bit-identical for any thread count.
 #pragma once
