@@ -12,6 +12,13 @@
 #include <cmath>
 #include <limits>
 
+// A hint to fetch a cache line ahead of its use; nothing where the compiler has no such hint.
+#if defined(__GNUC__) || defined(__clang__)
+#define SCANSHADE_PREFETCH(address) __builtin_prefetch(address)
+#else
+#define SCANSHADE_PREFETCH(address) ((void)(address))
+#endif
+
 namespace scanshade
 {
 
@@ -701,6 +708,7 @@ struct PixelBatch
   float *Vx = nullptr, *Vy = nullptr, *Vz = nullptr;
   float* Value = nullptr;
   glm::vec3 ParallelView{ 0.0f };
+  std::vector<std::uint32_t> Pending; // triangles of a row still to be set up
 
   void Reserve(std::size_t count)
   {
@@ -709,6 +717,7 @@ struct PixelBatch
       return;
     }
     this->Pixel.resize(count);
+    this->Pending.resize(count);
     this->Storage.resize(10 * count);
     float* base = this->Storage.data();
     float** fields[10] = { &this->Nx, &this->Ny, &this->Nz, &this->Px, &this->Py, &this->Pz,
@@ -725,6 +734,10 @@ struct PixelBatch
 // (so nearly every visible triangle is set up once per band), within these bounds.
 constexpr std::size_t kMinSetupCache = 256;
 constexpr std::size_t kMaxSetupCache = 1 << 16;
+// Shading set-up prefetches a row's triangle corners when the vertex records exceed this: below
+// it they mostly stay in cache and the extra pass over the row costs more than it saves (at
+// 79k triangles, 1.3 MB of records: 10% slower shading; at 1.3M, 21 MB: 10-20% faster).
+constexpr std::size_t kPrefetchAbove = std::size_t(4) << 20;
 
 } // namespace
 
@@ -846,6 +859,7 @@ struct Renderer::Kernels
     std::uint8_t* Mask;
     float Background;
     bool Clamp;
+    bool Prefetch; // the vertex records are too large to stay in cache
   };
 
   // stored: the visibility-buffer entry, whose flag bits say whether the triangle was clipped
@@ -1033,6 +1047,42 @@ struct Renderer::Kernels
       model, model.GetLights().front(), b, count);
   }
 
+  // The triangles a row will set up, fetched ahead: set-up reads each triangle's corners at
+  // random, and on a fine mesh nearly every pixel has a triangle of its own. Asking for all of
+  // a row's lines first lets the misses overlap instead of stalling one set-up after another.
+  static void PrefetchSetUps(const Context& c, std::size_t begin, std::size_t end)
+  {
+    const Renderer& r = *c.Self;
+    std::uint32_t* pending = c.Batch->Pending.data();
+    std::size_t count = 0;
+    std::uint32_t previous = kNoTriangle;
+    for (std::size_t pixel = begin; pixel < end; ++pixel)
+    {
+      const std::uint32_t t = r.PixelTriangle[pixel] & kIdBits;
+      const TriangleSetup& s = c.Cache[t & c.CacheMask];
+      if (t != previous && r.PixelKey[pixel] != -std::numeric_limits<float>::infinity() &&
+        (s.Id != t || s.Generation != c.Generation))
+      {
+        pending[count++] = t;
+        SCANSHADE_PREFETCH(&c.Mesh->Triangles[t]);
+      }
+      previous = t;
+    }
+    const bool flat = c.F->Settings->Mode == ShadingMode::Flat;
+    for (std::size_t k = 0; k < count; ++k)
+    {
+      const glm::u32vec3& tri = c.Mesh->Triangles[pending[k]];
+      for (int corner = 0; corner < 3; ++corner)
+      {
+        SCANSHADE_PREFETCH(&r.VertexShading[tri[corner]]);
+        if (flat)
+        {
+          SCANSHADE_PREFETCH(&c.Mesh->Points[tri[corner]]);
+        }
+      }
+    }
+  }
+
   template <ShadingMode Mode, bool Perspective, bool PerspectiveWeights, bool ParallelView,
     Lighting Light, bool Specular, bool Bump = false>
   static std::size_t ShadeRows(const Context& c, int rowBegin, int rowEnd)
@@ -1053,6 +1103,10 @@ struct Renderer::Kernels
       const std::size_t last = std::max<std::size_t>(r.RowLast[row], first);
       FillBackground(c, rowOffset, rowOffset + first);
       FillBackground(c, rowOffset + last, rowOffset + width);
+      if (c.Prefetch)
+      {
+        PrefetchSetUps(c, rowOffset + first, rowOffset + last);
+      }
       std::size_t gathered = 0;
       for (std::size_t pixel = rowOffset + first; pixel < rowOffset + last; ++pixel)
       {
@@ -1340,7 +1394,8 @@ std::size_t Renderer::ShadeBand(const Frame& f, Scratch& scratch, int band)
   }
   const Kernels::Context context{ this, &f, f.Input->Mesh, cache.data(), &batch, entries - 1,
     ++scratch.Generation, f.Output->IntensityData(), f.Output->DepthData(), f.Output->MaskData(),
-    f.Settings->Background, f.Settings->ClampIntensity };
+    f.Settings->Background, f.Settings->ClampIntensity,
+    this->VertexShading.size() * sizeof(ShadingVertex) > kPrefetchAbove };
   const Kernels::RowShader shader = Kernels::Choose(f, f.Settings->GeneralKernel, nullptr);
   return shader(context, rowBegin, rowEnd);
 }
