@@ -1,4 +1,5 @@
 // The illumination model against values computed by hand, term by term.
+#include "CoreScenes.h"
 #include "CoreTest.h"
 #include "Illumination.h"
 
@@ -17,33 +18,9 @@ namespace
 constexpr double kTolerance = 1e-6;
 const glm::dvec3 kEye(0.0); // evaluation is eye-relative; the tests put the eye at the origin
 
-Light Directional(const glm::dvec3& travels, double intensity = 1.0)
-{
-  Light light;
-  light.direction = travels;
-  light.intensity = intensity;
-  return light;
-}
-
-Light Point(const glm::dvec3& position, const Attenuation& attenuation, double intensity = 1.0)
-{
-  Light light;
-  light.positional = true;
-  light.position = position;
-  light.attenuation = attenuation;
-  light.intensity = intensity;
-  return light;
-}
-
-Material MakeMaterial(double ambient, double kd, double ks, double t)
-{
-  Material m;
-  m.ambient = ambient;
-  m.diffuse = kd;
-  m.specular = ks;
-  m.shininess = t;
-  return m;
-}
+using coretest::Directional;
+using coretest::MakeMaterial;
+using coretest::Point;
 
 const glm::vec3 kUp(0.0f, 0.0f, 1.0f);
 const glm::vec3 kOrigin(0.0f);

@@ -2,6 +2,7 @@
 // interpolations agree under parallel projection and differ under strong perspective, the
 // z-buffer keeps the nearer (and the first on ties), the near plane clips without NaN, Depth
 // is the eye-space distance, and images are bit-identical however the bands are scheduled.
+#include "CoreScenes.h"
 #include "CoreTest.h"
 #include "Rasterizer.h"
 #include "Renderer.h"
@@ -21,38 +22,16 @@ using namespace scanshade;
 namespace
 {
 
-Camera LookAt(const glm::dvec3& eye, const glm::dvec3& target, double fovyDegrees, double aspect,
-  double nearPlane, double farPlane, bool parallel = false, double parallelScale = 1.0)
-{
-  Camera camera;
-  const glm::dmat4 view = glm::lookAt(eye, target, glm::dvec3(0.0, 1.0, 0.0));
-  const glm::dmat4 projection = parallel
-    ? glm::ortho(-parallelScale * aspect, parallelScale * aspect, -parallelScale, parallelScale,
-        nearPlane, farPlane)
-    : glm::perspective(glm::radians(fovyDegrees), aspect, nearPlane, farPlane);
-  camera.WorldToClip = projection * view;
-  camera.Position = eye;
-  camera.ViewDirection = glm::normalize(target - eye);
-  camera.Parallel = parallel;
-  return camera;
-}
+using coretest::LookAt;
 
 Material Shiny()
 {
-  Material m;
-  m.ambient = 0.1;
-  m.diffuse = 0.6;
-  m.specular = 0.4;
-  m.shininess = 20.0;
-  return m;
+  return coretest::MakeMaterial(0.1, 0.6, 0.4, 20.0);
 }
 
 Light PointLight(const glm::dvec3& position)
 {
-  Light light;
-  light.positional = true;
-  light.position = position;
-  return light;
+  return coretest::Point(position);
 }
 
 // A bumpy height-field grid z = f(x, y) in [-1,1]^2 with its analytic normals.

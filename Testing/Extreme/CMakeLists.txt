@@ -21,6 +21,7 @@ endforeach()
 
 if(TARGET ScanShade::Filters)
   add_executable(TestExtremeFilters TestExtremeFilters.cxx)
+  target_include_directories(TestExtremeFilters PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Core")
   target_link_libraries(TestExtremeFilters PRIVATE
     ScanShade::Filters VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
     VTK::CommonTransforms VTK::FiltersSources VTK::RenderingCore VTK::RenderingOpenGL2

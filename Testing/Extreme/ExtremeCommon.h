@@ -3,6 +3,7 @@
 // FIGURE lines (the measured numbers each case prints, collected in the suite's note).
 #pragma once
 
+#include "CoreScenes.h"
 #include "CoreTest.h"
 #include "Rasterizer.h"
 #include "Renderer.h"
@@ -14,9 +15,9 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdlib>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <limits>
@@ -26,29 +27,15 @@
 namespace extreme
 {
 using namespace scanshade;
+using coretest::Directional;
+using coretest::LookAt;
+using coretest::MakeMaterial;
+using coretest::Point;
 
 inline void Figure(const std::string& name, double value)
 {
   std::printf("FIGURE %s = %.9g\n", name.c_str(), value);
   std::fflush(stdout);
-}
-
-/// A perspective (or parallel) camera as vtkCamera gives it: OpenGL clip space, depth [-1, 1].
-inline Camera LookAt(const glm::dvec3& eye, const glm::dvec3& target, double fovyDegrees,
-  double aspect, double nearPlane, double farPlane, bool parallel = false,
-  double parallelScale = 1.0, const glm::dvec3& up = glm::dvec3(0.0, 1.0, 0.0))
-{
-  Camera camera;
-  const glm::dmat4 view = glm::lookAt(eye, target, up);
-  const glm::dmat4 projection = parallel
-    ? glm::ortho(-parallelScale * aspect, parallelScale * aspect, -parallelScale, parallelScale,
-        nearPlane, farPlane)
-    : glm::perspective(glm::radians(fovyDegrees), aspect, nearPlane, farPlane);
-  camera.WorldToClip = projection * view;
-  camera.Position = eye;
-  camera.ViewDirection = glm::normalize(target - eye);
-  camera.Parallel = parallel;
-  return camera;
 }
 
 /// A parallel camera looking down -z whose window coordinates are the world's x and y:
@@ -63,36 +50,6 @@ inline Camera WindowCamera(int width, int height, double eyeZ = 10.0, double far
   camera.ViewDirection = glm::dvec3(0.0, 0.0, -1.0);
   camera.Parallel = true;
   return camera;
-}
-
-inline Light Directional(const glm::dvec3& travels, double intensity = 1.0)
-{
-  Light light;
-  light.positional = false;
-  light.direction = travels;
-  light.intensity = intensity;
-  return light;
-}
-
-inline Light Point(
-  const glm::dvec3& position, const Attenuation& attenuation = Attenuation::None(), double i = 1.0)
-{
-  Light light;
-  light.positional = true;
-  light.position = position;
-  light.attenuation = attenuation;
-  light.intensity = i;
-  return light;
-}
-
-inline Material MakeMaterial(double ambient, double kd, double ks, double t)
-{
-  Material m;
-  m.ambient = ambient;
-  m.diffuse = kd;
-  m.specular = ks;
-  m.shininess = t;
-  return m;
 }
 
 /// A UV sphere with analytic unit normals (outwards), counter-clockwise seen from outside.
@@ -127,8 +84,8 @@ inline TriangleMesh Sphere(int theta, int phi, double radius = 1.0, glm::dvec3 c
 }
 
 /// A grid of n x n quads over [x0,x1] x [y0,y1] at z (two triangles a quad), normals +z.
-inline TriangleMesh Grid(int n, double x0, double x1, double y0, double y1, double z = 0.0,
-  bool normals = true)
+inline TriangleMesh Grid(
+  int n, double x0, double x1, double y0, double y1, double z = 0.0, bool normals = true)
 {
   TriangleMesh mesh;
   mesh.Points.reserve(std::size_t(n + 1) * (n + 1));
@@ -253,24 +210,24 @@ inline ReferenceComparison CompareWithRayCast(const FrameBuffer& f, const Camera
     for (int i = 0; i < f.Width; ++i)
     {
       const std::size_t p = std::size_t(j) * f.Width + i;
-      const double depth = CastRay(WindowRay(camera, f.Width, f.Height, i + 0.5, j + 0.5),
-        camera, mesh, nearDepth, farDepth);
+      const double depth = CastRay(
+        WindowRay(camera, f.Width, f.Height, i + 0.5, j + 0.5), camera, mesh, nearDepth, farDepth);
       const bool expected = std::isfinite(depth);
       result.Covered += expected;
       if (expected != bool(f.Mask[p]))
       {
         bool ambiguous = false;
-        for (const auto& o : { glm::dvec2(margin, 0), glm::dvec2(-margin, 0),
-               glm::dvec2(0, margin), glm::dvec2(0, -margin) })
+        for (const auto& o : { glm::dvec2(margin, 0), glm::dvec2(-margin, 0), glm::dvec2(0, margin),
+               glm::dvec2(0, -margin) })
         {
-          const double d = CastRay(WindowRay(camera, f.Width, f.Height, i + 0.5 + o.x,
-                                     j + 0.5 + o.y),
-            camera, mesh, nearDepth, farDepth);
+          const double d =
+            CastRay(WindowRay(camera, f.Width, f.Height, i + 0.5 + o.x, j + 0.5 + o.y), camera,
+              mesh, nearDepth, farDepth);
           ambiguous = ambiguous || (std::isfinite(d) != expected);
         }
         // A depth right at the near or far plane is on the clipping boundary.
-        ambiguous = ambiguous || (expected && (depth < nearDepth * (1 + 1e-6) ||
-                                   depth > farDepth * (1 - 1e-6)));
+        ambiguous = ambiguous ||
+          (expected && (depth < nearDepth * (1 + 1e-6) || depth > farDepth * (1 - 1e-6)));
         (ambiguous ? result.Excused : result.Mismatches)++;
       }
       else if (expected)

@@ -9,6 +9,8 @@
 #include "vtkScanlinePolyDataMapper.h"
 #include "vtkScanlineShade.h"
 
+#include "CoreTest.h"
+
 #include <vtkActor.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
@@ -43,17 +45,6 @@
 
 namespace
 {
-int failures = 0;
-#define CHECK(condition)                                                                           \
-  do                                                                                               \
-  {                                                                                                \
-    if (!(condition))                                                                              \
-    {                                                                                              \
-      std::cerr << __FILE__ << ":" << __LINE__ << ": check failed: " #condition "\n";              \
-      ++failures;                                                                                  \
-    }                                                                                              \
-  } while (0)
-
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 const double kInf = std::numeric_limits<double>::infinity();
 
@@ -70,7 +61,8 @@ struct ErrorCounter
   explicit ErrorCounter(vtkObject* object)
   {
     this->Command->SetClientData(this);
-    this->Command->SetCallback([](vtkObject*, unsigned long, void* self, void* text)
+    this->Command->SetCallback(
+      [](vtkObject*, unsigned long, void* self, void* text)
       {
         ++static_cast<ErrorCounter*>(self)->Errors;
         std::cout << "  (reported: " << (text ? static_cast<const char*>(text) : "") << ")\n";
@@ -143,12 +135,12 @@ bool ShadeRejects(vtkDataObject* input, const std::string& what,
   shade->Update();
   vtkImageData* out = shade->GetOutput();
   const bool rejected = counter.Errors >= 1 && out && out->GetNumberOfPoints() == 0;
-  std::cout << what << ": " << counter.Errors << " error(s), " << (out ? out->GetNumberOfPoints() : -1)
-            << " output points\n";
+  std::cout << what << ": " << counter.Errors << " error(s), "
+            << (out ? out->GetNumberOfPoints() : -1) << " output points\n";
   if (!rejected)
   {
     std::cerr << "not rejected: " << what << "\n";
-    ++failures;
+    ++coretest::Failures();
   }
   return rejected;
 }
@@ -287,7 +279,8 @@ void ShadeNonPolyData()
   shade->SetInputData(blocks);
   shade->Update();
   Figure("ShadeNonPolyData.multiblock_with_image_leaf.errors", counter.Errors);
-  Figure("ShadeNonPolyData.multiblock_with_image_leaf.covered", double(Covered(shade->GetOutput())));
+  Figure(
+    "ShadeNonPolyData.multiblock_with_image_leaf.covered", double(Covered(shade->GetOutput())));
   CHECK(counter.Errors == 0 && Covered(shade->GetOutput()) > 0);
 }
 
@@ -432,8 +425,8 @@ void ShadeBadParameters()
 // The mapper's RenderImage: an error and an empty image for bad input, no crash without input.
 void MapperBadInput()
 {
-  auto render = [](vtkDataObject* input, const std::function<void(vtkActor*, vtkRenderer*)>& set,
-                  int& errors)
+  auto render =
+    [](vtkDataObject* input, const std::function<void(vtkActor*, vtkRenderer*)>& set, int& errors)
   {
     vtkNew<vtkScanlinePolyDataMapper> mapper;
     mapper->SetImageSize(40, 30);
@@ -469,7 +462,8 @@ void MapperBadInput()
     CHECK(errors >= 1 && (!image || image->GetNumberOfPoints() == 0));
   }
   {
-    auto image = render(Sphere(),
+    auto image = render(
+      Sphere(),
       [](vtkActor*, vtkRenderer* r)
       {
         vtkNew<vtkLight> light;
@@ -481,15 +475,16 @@ void MapperBadInput()
   }
   {
     // An actor matrix with a NaN: no NaN may reach the image.
-    auto image = render(Sphere(), [](vtkActor* a, vtkRenderer*) { a->SetPosition(kNaN, 0, 0); },
-      errors);
+    auto image = render(
+      Sphere(), [](vtkActor* a, vtkRenderer*) { a->SetPosition(kNaN, 0, 0); }, errors);
     const bool rejected = errors >= 1 && (!image || image->GetNumberOfPoints() == 0);
     Figure("MapperBadInput.nan_actor_position.rejected", rejected);
     CHECK(rejected || (image && ImageFinite(image)));
   }
   {
     // A property with a NaN specular power (vtkProperty's clamp lets NaN through).
-    auto image = render(Sphere(),
+    auto image = render(
+      Sphere(),
       [](vtkActor* a, vtkRenderer*)
       {
         a->GetProperty()->SetInterpolationToPhong();
@@ -606,8 +601,8 @@ void NormalsBadInput()
     labels->SetNumberOfTuples(3); // far fewer than cells
     labels->Fill(1);
     mesh->GetCellData()->AddArray(labels);
-    auto out = RunNormals(mesh, errors,
-      [](vtkBoundaryAwareNormals* f) { f->SetRegionArrayName("Region"); });
+    auto out =
+      RunNormals(mesh, errors, [](vtkBoundaryAwareNormals* f) { f->SetRegionArrayName("Region"); });
     Figure("NormalsBadInput.short_region_array.errors", errors);
     Figure("NormalsBadInput.short_region_array.output_points", double(out->GetNumberOfPoints()));
     // Labels are read per cell: a short region array would be read out of bounds. Expected: an
@@ -623,8 +618,8 @@ void NormalsBadInput()
     for (vtkIdType i = 0; i < labels->GetNumberOfTuples(); ++i)
       labels->SetValue(i, i % 3 ? float(kNaN) : 1e30f);
     mesh->GetCellData()->AddArray(labels);
-    auto out = RunNormals(mesh, errors,
-      [](vtkBoundaryAwareNormals* f) { f->SetRegionArrayName("Region"); });
+    auto out =
+      RunNormals(mesh, errors, [](vtkBoundaryAwareNormals* f) { f->SetRegionArrayName("Region"); });
     Figure("NormalsBadInput.nan_region_labels.errors", errors);
     CHECK(errors >= 1 ? out->GetNumberOfPoints() == 0 : BadNormals(out) == 0);
   }
@@ -705,7 +700,8 @@ void NormalsExtremeGeometry()
     for (int weighting : { 0, 1, 2 })
     {
       int errors = 0;
-      auto out = RunNormals(mesh, errors, [&](vtkBoundaryAwareNormals* f) { f->SetWeighting(weighting); });
+      auto out =
+        RunNormals(mesh, errors, [&](vtkBoundaryAwareNormals* f) { f->SetWeighting(weighting); });
       CHECK(errors == 0);
       CHECK(BadNormals(out) == 0);
     }
@@ -800,8 +796,8 @@ void FarFromOriginDouble()
       auto image = ShadeAt(shift, true, mode);
       CHECK(ImageFinite(image));
       const Difference d = Compare(reference, image);
-      const std::string name = "FarFromOriginDouble.mode=" + std::to_string(mode) +
-        ".d=1e" + std::to_string(int(std::log10(distance)));
+      const std::string name = "FarFromOriginDouble.mode=" + std::to_string(mode) + ".d=1e" +
+        std::to_string(int(std::log10(distance)));
       Figure(name + ".max_intensity_difference", d.Intensity);
       Figure(name + ".max_relative_depth_difference", d.Depth);
       Figure(name + ".coverage_changes", double(d.Coverage));
@@ -909,9 +905,5 @@ int main(int argc, char** argv)
     return 2;
   }
   cases.at(argv[1])();
-  if (failures)
-    std::cerr << failures << " check(s) failed\n";
-  else
-    std::cout << "all checks passed\n";
-  return failures ? 1 : 0;
+  return coretest::Finish();
 }
