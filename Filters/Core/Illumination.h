@@ -6,13 +6,13 @@
 // origin keep float precision where the lighting is computed.
 #pragma once
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -152,20 +152,6 @@ private:
 
 namespace detail
 {
-SCANSHADE_ALWAYS_INLINE std::uint32_t FloatBits(float x)
-{
-  std::uint32_t bits;
-  std::memcpy(&bits, &x, sizeof bits);
-  return bits;
-}
-
-SCANSHADE_ALWAYS_INLINE float BitsFloat(std::uint32_t bits)
-{
-  float x;
-  std::memcpy(&x, &bits, sizeof x);
-  return x;
-}
-
 /// log2 x for x in (0, ~1]: exponent plus log2 of the mantissa m in [sqrt(1/2), sqrt(2)) from
 /// (2 / ln 2) atanh(z), z = (m - 1) / (m + 1), |z| <= 0.1716, to z^9 (the next term is below
 /// 3e-9 relative). m - 1 is exact, so log2 stays accurate relative to itself near x = 1, where
@@ -174,9 +160,9 @@ SCANSHADE_ALWAYS_INLINE float BitsFloat(std::uint32_t bits)
 SCANSHADE_ALWAYS_INLINE float Log2Unit(float x)
 {
   const float normal = x > 1.17549435e-38f ? x : 1.17549435e-38f;
-  const std::uint32_t bits = FloatBits(normal);
-  const int biased = static_cast<int>(bits >> 23);                      // the sign bit is clear
-  const float mantissa = BitsFloat((bits & 0x007fffffu) | 0x3f800000u); // [1, 2)
+  const std::uint32_t bits = glm::floatBitsToUint(normal);
+  const int biased = static_cast<int>(bits >> 23); // the sign bit is clear
+  const float mantissa = glm::uintBitsToFloat((bits & 0x007fffffu) | 0x3f800000u); // [1, 2)
   const bool high = mantissa > 1.41421356f;
   const float m = high ? mantissa * 0.5f : mantissa;
   const int exponent = biased - (high ? 126 : 127);
@@ -207,7 +193,8 @@ SCANSHADE_ALWAYS_INLINE float Exp2NonPositive(float y)
                   (0.00961812911f +
                     f * (0.00133335581f + f * (1.54035304e-4f + f * 1.52527338e-5f))))));
   // Scale by 2^i in the exponent field (unsigned: wraps as intended, never undefined).
-  const float scaled = BitsFloat(FloatBits(p) + (static_cast<std::uint32_t>(i) << 23));
+  const float scaled =
+    glm::uintBitsToFloat(glm::floatBitsToUint(p) + (static_cast<std::uint32_t>(i) << 23));
   return y > -125.0f ? scaled : 0.0f;
 }
 } // namespace detail
