@@ -79,6 +79,19 @@ struct RasterTriangle
   float Key[3]; // nearness: 1/w (perspective) or -depth (parallel)
   glm::vec2 Corner[3];
 };
+// The unit vector towards the viewer from eye-relative point p (the eye at the origin), or
+// fallback at the eye itself: one formula for the scalar paths and the vectorised batches, so
+// that they agree bit for bit. Branch-free, to stay vectorisable.
+SCANSHADE_ALWAYS_INLINE glm::vec3 TowardsViewer(
+  float px, float py, float pz, const glm::vec3& fallback)
+{
+  const float length = std::sqrt((px * px + py * py) + pz * pz);
+  const float scale = -1.0f / length;
+  const float x = px * scale, y = py * scale, z = pz * scale;
+  const bool away = length > 0.0f;
+  return { away ? x : fallback.x, away ? y : fallback.y, away ? z : fallback.z };
+}
+
 glm::vec3 SafeNormalize(const glm::dvec3& v)
 {
   const double length = glm::length(v);
@@ -109,9 +122,7 @@ struct Renderer::Frame
     {
       return this->ParallelViewVector;
     }
-    // As the batched kernels compute it, so that scalar and batched shading agree.
-    const float length = std::sqrt((p.x * p.x + p.y * p.y) + p.z * p.z);
-    return length > 0.0f ? p * (-1.0f / length) : this->ParallelViewVector;
+    return TowardsViewer(p.x, p.y, p.z, this->ParallelViewVector);
   }
 
   float Shade(const glm::vec3& p, const glm::vec3& n) const
@@ -976,13 +987,10 @@ struct Renderer::Kernels
       // Under parallel projection the view vector is constant; without highlights unused.
       if constexpr (!ParallelView && Specular)
       {
-        const float length = std::sqrt((px[k] * px[k] + py[k] * py[k]) + pz[k] * pz[k]);
-        const float scale = -1.0f / length;
-        const float x = px[k] * scale, y = py[k] * scale, z = pz[k] * scale;
-        const bool away = length > 0.0f;
-        vx[k] = away ? x : parallelView.x;
-        vy[k] = away ? y : parallelView.y;
-        vz[k] = away ? z : parallelView.z;
+        const glm::vec3 v = TowardsViewer(px[k], py[k], pz[k], parallelView);
+        vx[k] = v.x;
+        vy[k] = v.y;
+        vz[k] = v.z;
       }
     }
   }
@@ -1192,12 +1200,8 @@ struct Renderer::Kernels
           const glm::vec2 uv = s.T0 + w.x * s.T10 + w.y * s.T20;
           n = s.Sign *
             BumpNormal(*c.F->Input->Bump, s.Tangents, c.F->Input->BumpScale, uv, s.Sign * n);
-          glm::vec3 v = parallelView;
-          if (!ParallelView)
-          {
-            const float length = glm::length(p);
-            v = length > 0.0f ? p * (-1.0f / length) : parallelView;
-          }
+          const glm::vec3 v =
+            ParallelView ? parallelView : TowardsViewer(p.x, p.y, p.z, parallelView);
           value = model.Evaluate(p, n, v);
         }
         c.Intensity[pixel] = c.Clamp ? std::min(std::max(value, 0.0f), 1.0f) : value;
