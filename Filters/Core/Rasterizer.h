@@ -27,24 +27,10 @@ namespace scanshade
 /// floor, and the result is the same integer.
 inline int FirstCentreAtOrAfter(double coordinate, int lowest, int highest)
 {
-  // max(lowest, v) is one maxsd, and gives lowest for NaN: the lower clamp is the unpredictable
-  // one (spans and rows starting left of or below the image), so it has no branch.
-  const double v = std::max(double(lowest), coordinate - 0.5);
-  if (!(v < highest))
-  {
-    return highest;
-  }
-  const int truncated = static_cast<int>(v);
-  return truncated + (static_cast<double>(truncated) < v ? 1 : 0);
-}
-
-/// FirstCentreAtOrAfter as selects, for loops over many triangles where its branch would be
-/// taken at random: the same result for every input (below lowest or NaN: lowest; at or above
-/// highest: highest).
-inline int FirstCentreSelect(double coordinate, double lowest, double highest)
-{
-  const double low = std::max(lowest, coordinate - 0.5);
-  const double v = low < highest ? low : highest;
+  // max(lowest, v) is one maxsd and gives lowest for NaN; the upper clamp is a select, so no
+  // branch is taken at random on span ends of tiny triangles.
+  const double low = std::max(double(lowest), coordinate - 0.5);
+  const double v = low < highest ? low : double(highest);
   const int truncated = static_cast<int>(v);
   return truncated + (static_cast<double>(truncated) < v ? 1 : 0);
 }

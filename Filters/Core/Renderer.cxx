@@ -600,7 +600,6 @@ struct TriangleBatch
 
 void SetUpTriangleBatch(TriangleBatch& b, int rowBegin, int rowEnd)
 {
-  const double lowest = rowBegin, highest = rowEnd;
   for (int k = 0; k < b.Count; ++k)
   {
     const double x0 = b.X0[k], y0 = b.Y0[k], x1 = b.X1[k], y1 = b.Y1[k], x2 = b.X2[k], y2 = b.Y2[k];
@@ -621,9 +620,9 @@ void SetUpTriangleBatch(TriangleBatch& b, int rowBegin, int rowEnd)
     b.MiddleY[k] = middleY;
     b.TopX[k] = topX;
     b.TopY[k] = topY;
-    b.RowBottom[k] = FirstCentreSelect(bottomY, lowest, highest);
-    b.RowMiddle[k] = FirstCentreSelect(middleY, lowest, highest);
-    b.RowTop[k] = FirstCentreSelect(topY, lowest, highest);
+    b.RowBottom[k] = FirstCentreAtOrAfter(bottomY, rowBegin, rowEnd);
+    b.RowMiddle[k] = FirstCentreAtOrAfter(middleY, rowBegin, rowEnd);
+    b.RowTop[k] = FirstCentreAtOrAfter(topY, rowBegin, rowEnd);
     const double longSlope = (topX - bottomX) / (topY - bottomY);
     const double lowerSlope = (middleX - bottomX) / (middleY - bottomY);
     const double upperSlope = (topX - middleX) / (topY - middleY);
