@@ -376,6 +376,7 @@ void Renderer::BinTriangles(const Frame& f, RenderStats& stats)
   const int width = f.Settings->Width;
   const int height = f.Settings->Height;
   this->Bins.resize(f.Chunks);
+  this->BandTriangles.resize(f.Bands);
   this->ChunkClipped.assign(f.Chunks, 0);
   for (auto& chunk : this->Bins)
   {
@@ -689,22 +690,37 @@ void ScanTriangleBatch(const TriangleBatch& b, const RasterTarget& target)
 namespace
 {
 
-// What shading a pixel of one triangle needs, set up once per triangle and band (a small
-// direct-mapped cache keeps it while spans of other triangles come between).
+// What shading a pixel of one triangle needs, set up once per triangle and band: one entry per
+// entry of the band's triangle list, so nothing is set up twice and nothing evicts anything.
+// Only the shading mode's part is filled in; the entry is kept small (96 bytes) because a fine
+// mesh sets up nearly one triangle per pixel and the array is read at random.
 struct TriangleSetup
 {
-  std::uint32_t Id = Renderer::kNoTriangle;
-  std::uint64_t Generation = 0;            // the band shading that set this entry up
-  float Q1 = 1.0f, Q2 = 1.0f;              // 1/w at corners 1 and 2: perspective weights
-  float Intensity = 0.0f;                  // flat
-  float I0 = 0.0f, I10 = 0.0f, I20 = 0.0f; // Gouraud
-  float IMin = 0.0f, IMax = 0.0f;
-  glm::vec3 N0{ 0.0f }, N10{ 0.0f }, N20{ 0.0f }; // Phong normals, flipped when back-facing
-  glm::vec3 P0{ 0.0f }, P10{ 0.0f }, P20{ 0.0f }; // Phong eye-relative positions
-  glm::vec3 Facet{ 0.0f };                        // flat shading's normal (and clipped facing)
-  float Sign = 1.0f;                              // -1: back-facing under two-sided lighting
-  BumpFrame Tangents{};                           // bump mapping: P_u, P_v of the triangle
-  glm::vec2 T0{ 0.0f }, T10{ 0.0f }, T20{ 0.0f }; // bump mapping: texture coordinates
+  std::uint32_t Generation = 0; // the band shading that set this entry up; 0: none yet
+  float Q1, Q2;                 // 1/w at corners 1 and 2: perspective weights
+  float Sign;                   // -1: back-facing under two-sided lighting
+  struct PhongPart
+  {
+    glm::vec3 N0, N10, N20; // normals, flipped when back-facing
+    glm::vec3 P0, P10, P20; // eye-relative positions
+  };
+  struct GouraudPart
+  {
+    float I0, I10, I20;
+    float IMin, IMax;
+  };
+  union
+  {
+    PhongPart Phong;
+    GouraudPart Gouraud;
+    float Intensity; // flat
+  };
+};
+// Bump mapping's part of a set-up, in an array of its own that only bump-mapped frames fill.
+struct BumpSetup
+{
+  BumpFrame Tangents;     // P_u, P_v of the triangle
+  glm::vec2 T0, T10, T20; // texture coordinates
 };
 // One row's covered Phong pixels, structure of arrays so that lighting them vectorises: their
 // indices, interpolated normals (made unit in place), eye-relative positions, view vectors
@@ -740,10 +756,6 @@ struct PixelBatch
   }
 };
 
-// The cache has a power-of-two number of entries, about twice the triangles binned to the band
-// (so nearly every visible triangle is set up once per band), within these bounds.
-constexpr std::size_t kMinSetupCache = 256;
-constexpr std::size_t kMaxSetupCache = 1 << 16;
 // Shading set-up prefetches a row's triangle corners when the vertex records exceed this: below
 // it they mostly stay in cache and the extra pass over the row costs more than it saves (at
 // 79k triangles, 1.3 MB of records: 10% slower shading; at 1.3M, 21 MB: 10-20% faster).
@@ -755,10 +767,11 @@ struct Renderer::Scratch
 {
   TriangleBatch Triangles;
   PixelBatch Batch; // shading rows, lighting Gouraud's vertices
-  // The set-up cache only grows and is never cleared: each band shading has a generation of
-  // its own, and entries of other generations are stale.
-  std::vector<TriangleSetup> Cache;
-  std::uint64_t Generation = 0;
+  // The set-ups only grow and are cleared only when the generation counter wraps: each band
+  // shading has a generation of its own, and entries of other generations are stale.
+  std::vector<TriangleSetup> SetUps;
+  std::vector<BumpSetup> BumpSetUps;
+  std::uint32_t Generation = 0;
 };
 
 void Renderer::RasterizeBand(const Frame& f, Scratch& scratch, int band)
@@ -793,11 +806,15 @@ void Renderer::RasterizeBand(const Frame& f, Scratch& scratch, int band)
   };
 
   // Triangles are drawn in input order (ties keep the first drawn): a clipped one flushes the
-  // batch before it is scanned.
+  // batch before it is scanned. Pixels store the triangle's position in the band's list.
+  std::vector<std::uint32_t>& order = this->BandTriangles[band];
+  order.clear();
   for (std::size_t chunk = 0; chunk < f.Chunks; ++chunk)
   {
     for (std::uint32_t t : this->Bins[chunk][band])
     {
+      const auto entry = static_cast<std::uint32_t>(order.size());
+      order.push_back(t);
       const glm::u32vec3& tri = mesh.Triangles[t];
       const RasterVertex& v0 = this->VertexRaster[tri[0]];
       const RasterVertex& v1 = this->VertexRaster[tri[1]];
@@ -814,7 +831,7 @@ void Renderer::RasterizeBand(const Frame& f, Scratch& scratch, int band)
         batch.Key0[k] = v0.Key;
         batch.Key1[k] = v1.Key;
         batch.Key2[k] = v2.Key;
-        batch.Id[k] = t;
+        batch.Id[k] = entry;
         if (batch.Count == TriangleBatch::kSize)
         {
           flush();
@@ -836,7 +853,7 @@ void Renderer::RasterizeBand(const Frame& f, Scratch& scratch, int band)
           rt.Key[c] = NearnessKey(!perspective, fan[c]->Clip.w, fan[c]->Depth);
           rt.Corner[c] = glm::vec2(fan[c]->Barycentric);
         }
-        ScanClippedPiece(rt, t, rowBegin, rowEnd, target);
+        ScanClippedPiece(rt, entry, rowBegin, rowEnd, target);
       }
     }
   }
@@ -860,10 +877,11 @@ struct Renderer::Kernels
     const Renderer* Self;
     const Frame* F;
     const TriangleMesh* Mesh;
-    TriangleSetup* Cache;
+    const std::uint32_t* Triangles; // the band's triangle list, which pixels index
+    TriangleSetup* SetUps;          // one per entry of the list
+    BumpSetup* BumpSetUps;          // one per entry when bump mapping, else null
     PixelBatch* Batch;
-    std::size_t CacheMask;    // entries - 1
-    std::uint64_t Generation; // entries of other bands (or frames) are stale
+    std::uint32_t Generation; // entries of other bands (or frames) are stale
     float* Intensity;
     float* Depth;
     std::uint8_t* Mask;
@@ -877,11 +895,10 @@ struct Renderer::Kernels
   static void SetUp(const Context& c, std::uint32_t stored, TriangleSetup& s)
   {
     const Frame& f = *c.F;
-    const std::uint32_t t = stored & kIdBits;
-    const glm::u32vec3& tri = c.Mesh->Triangles[t];
+    const std::uint32_t entry = stored & kIdBits;
+    const glm::u32vec3& tri = c.Mesh->Triangles[c.Triangles[entry]];
     const ShadingVertex* v[3] = { &c.Self->VertexShading[tri[0]], &c.Self->VertexShading[tri[1]],
       &c.Self->VertexShading[tri[2]] };
-    s.Id = t;
     // 1/w at corners 1 and 2 (used only under perspective, where it is the nearness key).
     s.Q1 = v[1]->Key;
     s.Q2 = v[2]->Key;
@@ -896,12 +913,13 @@ struct Renderer::Kernels
     const glm::vec3 centroid = flat || clipped
       ? (v[0]->EyePosition + v[1]->EyePosition + v[2]->EyePosition) / 3.0f
       : glm::vec3(0.0f);
-    s.Facet = flat || clipped ? f.WorldFacetNormal(tri) : glm::vec3(0.0f); // Phong: on demand
+    glm::vec3 facet =
+      flat || clipped ? f.WorldFacetNormal(tri) : glm::vec3(0.0f); // Phong: on demand
     bool backFacing = false;
     if (f.Settings->TwoSidedLighting)
     {
       backFacing =
-        clipped ? glm::dot(s.Facet, f.ViewVector(centroid)) < 0.0f : (stored & kBackFacingBit) != 0;
+        clipped ? glm::dot(facet, f.ViewVector(centroid)) < 0.0f : (stored & kBackFacingBit) != 0;
     }
     const float sign = backFacing ? -1.0f : 1.0f;
     s.Sign = sign;
@@ -913,11 +931,12 @@ struct Renderer::Kernels
       {
         world[k] = glm::dvec3(f.Input->ModelMatrix * glm::dvec4(c.Mesh->Points[tri[k]], 1.0));
       }
-      s.Tangents = MakeBumpFrame(world[0], world[1], world[2], glm::dvec2(uv[tri[0]]),
+      BumpSetup& bump = c.BumpSetUps[entry];
+      bump.Tangents = MakeBumpFrame(world[0], world[1], world[2], glm::dvec2(uv[tri[0]]),
         glm::dvec2(uv[tri[1]]), glm::dvec2(uv[tri[2]]));
-      s.T0 = uv[tri[0]];
-      s.T10 = uv[tri[1]] - s.T0;
-      s.T20 = uv[tri[2]] - s.T0;
+      bump.T0 = uv[tri[0]];
+      bump.T10 = uv[tri[1]] - bump.T0;
+      bump.T20 = uv[tri[2]] - bump.T0;
     }
     switch (f.Settings->Mode)
     {
@@ -925,11 +944,12 @@ struct Renderer::Kernels
         if (f.Bump)
         {
           // One perturbation per facet, at the centroid, like the rest of flat shading.
-          const glm::vec2 uv = s.T0 + (s.T10 + s.T20) / 3.0f;
-          s.Facet = BumpNormal(*f.Input->Bump, s.Tangents, f.Input->BumpScale, uv, s.Facet);
+          const BumpSetup& bump = c.BumpSetUps[entry];
+          const glm::vec2 uv = bump.T0 + (bump.T10 + bump.T20) / 3.0f;
+          facet = BumpNormal(*f.Input->Bump, bump.Tangents, f.Input->BumpScale, uv, facet);
         }
-        s.Facet *= sign;
-        s.Intensity = f.Shade(centroid, s.Facet);
+        facet *= sign;
+        s.Intensity = f.Shade(centroid, facet);
         break;
       case ShadingMode::Gouraud:
       {
@@ -940,21 +960,24 @@ struct Renderer::Kernels
         {
           corner[k] = backFacing ? f.Shade(v[k]->EyePosition, -v[k]->Normal) : v[k]->Intensity;
         }
-        s.I0 = corner[0];
-        s.I10 = corner[1] - corner[0];
-        s.I20 = corner[2] - corner[0];
-        s.IMin = std::min({ corner[0], corner[1], corner[2] });
-        s.IMax = std::max({ corner[0], corner[1], corner[2] });
+        s.Gouraud.I0 = corner[0];
+        s.Gouraud.I10 = corner[1] - corner[0];
+        s.Gouraud.I20 = corner[2] - corner[0];
+        s.Gouraud.IMin = std::min({ corner[0], corner[1], corner[2] });
+        s.Gouraud.IMax = std::max({ corner[0], corner[1], corner[2] });
         break;
       }
       case ShadingMode::Phong:
-        s.N0 = sign * v[0]->Normal;
-        s.N10 = sign * v[1]->Normal - s.N0;
-        s.N20 = sign * v[2]->Normal - s.N0;
-        s.P0 = v[0]->EyePosition;
-        s.P10 = v[1]->EyePosition - s.P0;
-        s.P20 = v[2]->EyePosition - s.P0;
+      {
+        TriangleSetup::PhongPart& phong = s.Phong;
+        phong.N0 = sign * v[0]->Normal;
+        phong.N10 = sign * v[1]->Normal - phong.N0;
+        phong.N20 = sign * v[2]->Normal - phong.N0;
+        phong.P0 = v[0]->EyePosition;
+        phong.P10 = v[1]->EyePosition - phong.P0;
+        phong.P20 = v[2]->EyePosition - phong.P0;
         break;
+      }
     }
   }
 
@@ -1065,15 +1088,15 @@ struct Renderer::Kernels
     std::uint32_t previous = kNoTriangle;
     for (std::size_t pixel = begin; pixel < end; ++pixel)
     {
-      const std::uint32_t t = r.PixelTriangle[pixel] & kIdBits;
-      const TriangleSetup& s = c.Cache[t & c.CacheMask];
-      if (t != previous && r.PixelKey[pixel] != -std::numeric_limits<float>::infinity() &&
-        (s.Id != t || s.Generation != c.Generation))
+      const std::uint32_t entry = r.PixelTriangle[pixel] & kIdBits;
+      if (entry != previous && r.PixelKey[pixel] != -std::numeric_limits<float>::infinity() &&
+        c.SetUps[entry].Generation != c.Generation)
       {
+        const std::uint32_t t = c.Triangles[entry];
         pending[count++] = t;
         SCANSHADE_PREFETCH(&c.Mesh->Triangles[t]);
       }
-      previous = t;
+      previous = entry;
     }
     const bool flat = c.F->Settings->Mode == ShadingMode::Flat;
     for (std::size_t k = 0; k < count; ++k)
@@ -1124,9 +1147,9 @@ struct Renderer::Kernels
           continue;
         }
         const std::uint32_t stored = r.PixelTriangle[pixel];
-        const std::uint32_t t = stored & kIdBits;
-        TriangleSetup& s = c.Cache[t & c.CacheMask];
-        if (s.Id != t || s.Generation != c.Generation)
+        const std::uint32_t entry = stored & kIdBits;
+        TriangleSetup& s = c.SetUps[entry];
+        if (s.Generation != c.Generation)
         {
           SetUp(c, stored, s);
           s.Generation = c.Generation;
@@ -1169,19 +1192,21 @@ struct Renderer::Kernels
         {
           // The lecture's I = I1 + a1 (I2 - I1) + a2 (I3 - I1); rounding may overshoot the
           // corners by an ulp, so the result is held to their range.
-          value = s.I0 + w.x * s.I10 + w.y * s.I20;
-          value = std::min(std::max(value, s.IMin), s.IMax);
+          const TriangleSetup::GouraudPart& g = s.Gouraud;
+          value = g.I0 + w.x * g.I10 + w.y * g.I20;
+          value = std::min(std::max(value, g.IMin), g.IMax);
         }
         else
         {
-          glm::vec3 n = s.N0 + w.x * s.N10 + w.y * s.N20;
+          const TriangleSetup::PhongPart& phong = s.Phong;
+          glm::vec3 n = phong.N0 + w.x * phong.N10 + w.y * phong.N20;
           // Opposing vertex normals can cancel: fall back to the facet's own normal (rare:
           // only now is it worth computing).
           if (!(glm::dot(n, n) > 1e-12f))
           {
-            n = s.Sign * c.F->WorldFacetNormal(c.Mesh->Triangles[t]);
+            n = s.Sign * c.F->WorldFacetNormal(c.Mesh->Triangles[c.Triangles[entry]]);
           }
-          const glm::vec3 p = s.P0 + w.x * s.P10 + w.y * s.P20;
+          const glm::vec3 p = phong.P0 + w.x * phong.P10 + w.y * phong.P20;
           if (batched)
           {
             batch.Pixel[gathered] = pixel;
@@ -1196,9 +1221,10 @@ struct Renderer::Kernels
           }
           n = glm::normalize(n);
           // Perturb the surface's own normal, then flip it for a back-facing triangle.
-          const glm::vec2 uv = s.T0 + w.x * s.T10 + w.y * s.T20;
+          const BumpSetup& bump = c.BumpSetUps[entry];
+          const glm::vec2 uv = bump.T0 + w.x * bump.T10 + w.y * bump.T20;
           n = s.Sign *
-            BumpNormal(*c.F->Input->Bump, s.Tangents, c.F->Input->BumpScale, uv, s.Sign * n);
+            BumpNormal(*c.F->Input->Bump, bump.Tangents, c.F->Input->BumpScale, uv, s.Sign * n);
           const glm::vec3 v =
             ParallelView ? parallelView : TowardsViewer(p.x, p.y, p.z, parallelView);
           value = model.Evaluate(p, n, v);
@@ -1377,27 +1403,31 @@ std::size_t Renderer::ShadeBand(const Frame& f, Scratch& scratch, int band)
   const int width = f.Settings->Width;
   const int rowBegin = band * kBandHeight;
   const int rowEnd = std::min(f.Settings->Height, rowBegin + kBandHeight);
-  std::vector<TriangleSetup>& cache = scratch.Cache;
   PixelBatch& batch = scratch.Batch;
   batch.Reserve(std::size_t(width));
   batch.ParallelView = f.ParallelViewVector;
-  std::size_t binned = 0;
-  for (std::size_t chunk = 0; chunk < f.Chunks; ++chunk)
+  const std::vector<std::uint32_t>& triangles = this->BandTriangles[band];
+  if (scratch.SetUps.size() < triangles.size())
   {
-    binned += this->Bins[chunk][band].size();
+    scratch.SetUps.resize(triangles.size());
   }
-  std::size_t entries = kMinSetupCache;
-  while (entries < 2 * binned && entries < kMaxSetupCache)
+  if (f.Bump && scratch.BumpSetUps.size() < triangles.size())
   {
-    entries *= 2;
+    scratch.BumpSetUps.resize(triangles.size());
   }
-  if (cache.size() < entries)
+  if (++scratch.Generation == 0)
   {
-    cache.resize(entries);
+    // Wrapped: entries set up 2^32 band shadings ago would look current.
+    for (TriangleSetup& s : scratch.SetUps)
+    {
+      s.Generation = 0;
+    }
+    scratch.Generation = 1;
   }
-  const Kernels::Context context{ this, &f, f.Input->Mesh, cache.data(), &batch, entries - 1,
-    ++scratch.Generation, f.Output->IntensityData(), f.Output->DepthData(), f.Output->MaskData(),
-    f.Settings->Background, f.Settings->ClampIntensity,
+  const Kernels::Context context{ this, &f, f.Input->Mesh, triangles.data(), scratch.SetUps.data(),
+    f.Bump ? scratch.BumpSetUps.data() : nullptr, &batch, scratch.Generation,
+    f.Output->IntensityData(), f.Output->DepthData(), f.Output->MaskData(), f.Settings->Background,
+    f.Settings->ClampIntensity,
     this->VertexShading.size() * sizeof(ShadingVertex) > kPrefetchAbove };
   const Kernels::RowShader shader = Kernels::Choose(f, f.Settings->GeneralKernel, nullptr);
   return shader(context, rowBegin, rowEnd);

@@ -184,6 +184,10 @@ private:
 
   // Bins[chunk][band]: triangle ids of a chunk of the input touching a band, in input order.
   std::vector<std::vector<std::vector<std::uint32_t>>> Bins;
+  // BandTriangles[band]: the band's binned triangles in drawing order. Scan conversion stores
+  // a pixel's position in this list, not its triangle id, so that shading keeps one set-up per
+  // entry in a dense array instead of hashing ids.
+  std::vector<std::vector<std::uint32_t>> BandTriangles;
   std::vector<std::size_t> ChunkClipped;
 };
 
