@@ -18,10 +18,13 @@
 #include <vector>
 
 // The per-pixel functions are forced inline: a call inside a span loop stops vectorisation.
+// SCANSHADE_INLINE_LAMBDA goes after a lambda's parameter list.
 #if defined(__GNUC__) || defined(__clang__)
 #define SCANSHADE_ALWAYS_INLINE inline __attribute__((always_inline))
+#define SCANSHADE_INLINE_LAMBDA __attribute__((always_inline))
 #else
 #define SCANSHADE_ALWAYS_INLINE inline
+#define SCANSHADE_INLINE_LAMBDA
 #endif
 
 namespace scanshade

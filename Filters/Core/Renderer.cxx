@@ -656,7 +656,11 @@ void ScanTriangleBatch(const TriangleBatch& b, const RasterTarget& target)
     }
     const double bottomX = b.BottomX[k], bottomY = b.BottomY[k], longSlope = b.LongSlope[k];
     const bool left = b.Left[k];
+    // Inlined into both calls: as a function of its own it reloaded the triangle's values and
+    // paid a call per half triangle (scan conversion 8.8 -> 8.3 ms at 79k triangles, 36.8 ->
+    // 33.5 ms at 1.3M, one thread).
     auto walk = [&](double shortX, double shortY, double shortSlope, int first, int last)
+                  SCANSHADE_INLINE_LAMBDA
     {
       for (int row = first; row < last; ++row)
       {
