@@ -2,6 +2,7 @@
 // screen-space and parallel views) gives the same image as the general kernel with the same
 // coefficients, bit for bit; and the scene's features choose the kernel that leaves out what
 // it does not need.
+#include "CoreScenes.h"
 #include "CoreTest.h"
 #include "Renderer.h"
 
@@ -9,54 +10,14 @@
 #include <glm/ext/matrix_transform.hpp>
 #include <glm/geometric.hpp>
 
-#include <cmath>
-#include <cstring>
 #include <iostream>
 
 using namespace scanshade;
-
-namespace
-{
-
-TriangleMesh Sphere(int stacks, int slices)
-{
-  TriangleMesh mesh;
-  for (int i = 0; i <= stacks; ++i)
-  {
-    for (int j = 0; j <= slices; ++j)
-    {
-      const double theta = M_PI * i / stacks, phi = 2.0 * M_PI * j / slices;
-      const glm::dvec3 p(
-        std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
-      mesh.Points.push_back(0.5 * p);
-      mesh.Normals.emplace_back(p);
-    }
-  }
-  for (int i = 0; i < stacks; ++i)
-  {
-    for (int j = 0; j < slices; ++j)
-    {
-      const auto a = std::uint32_t(i * (slices + 1) + j), b = a + slices + 1;
-      mesh.Triangles.emplace_back(a, b, b + 1);
-      mesh.Triangles.emplace_back(a, b + 1, a + 1);
-    }
-  }
-  return mesh;
-}
-
-bool SameBits(const FrameBuffer& a, const FrameBuffer& b)
-{
-  return a.Intensity.size() == b.Intensity.size() &&
-    std::memcmp(a.Intensity.data(), b.Intensity.data(), a.Intensity.size() * sizeof(float)) == 0 &&
-    std::memcmp(a.Depth.data(), b.Depth.data(), a.Depth.size() * sizeof(float)) == 0 &&
-    a.Mask == b.Mask;
-}
-
-} // namespace
+using coretest::SameBits;
 
 int main()
 {
-  const TriangleMesh sphere = Sphere(24, 36);
+  const TriangleMesh sphere = coretest::UvSphere(24, 36);
   Renderer renderer;
   int compared = 0;
   for (bool parallel : { false, true })

@@ -23,6 +23,7 @@ namespace
 {
 
 using coretest::LookAt;
+using coretest::SameBits;
 
 Material Shiny()
 {
@@ -60,16 +61,6 @@ TriangleMesh Terrain(int n)
     }
   }
   return mesh;
-}
-
-bool SameBits(const FrameBuffer& a, const FrameBuffer& b)
-{
-  return a.Intensity.size() == b.Intensity.size() &&
-    std::equal(a.Intensity.begin(), a.Intensity.end(), b.Intensity.begin(),
-      [](float x, float y) { return std::memcmp(&x, &y, sizeof x) == 0; }) &&
-    std::equal(a.Depth.begin(), a.Depth.end(), b.Depth.begin(),
-      [](float x, float y) { return std::memcmp(&x, &y, sizeof x) == 0; }) &&
-    a.Mask == b.Mask;
 }
 
 bool AllFinite(const FrameBuffer& f)
