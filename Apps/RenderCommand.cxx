@@ -438,6 +438,7 @@ std::string StatsJson(vtkScanlineShade* shade, const RenderOptions& o, const Ren
     json << ", \"" << stageNames[k] << "\": " << Median(r.StageMilliseconds[k]);
   json << ", \"triangles\": " << shade->GetLastNumberOfTriangles()
        << ", \"pixels_shaded\": " << shade->GetLastNumberOfShadedPixels()
+       << ", \"back_faces_skipped\": " << shade->GetLastNumberOfSkippedBackFaces()
        << ", \"threads\": " << shade->GetLastNumberOfThreads() << ", \"width\": " << o.Size[0]
        << ", \"height\": " << o.Size[1] << ", \"mode\": \"" << o.Mode << "\", \"interpolation\": \""
        << o.Interpolation << "\", \"terms\": [";

@@ -195,6 +195,11 @@ vtkIdType vtkScanlineShade::GetLastNumberOfShadedPixels() const
   return static_cast<vtkIdType>(this->Bridge->GetStats().PixelsShaded);
 }
 
+vtkIdType vtkScanlineShade::GetLastNumberOfSkippedBackFaces() const
+{
+  return static_cast<vtkIdType>(this->Bridge->GetStats().BackFacesSkipped);
+}
+
 int vtkScanlineShade::GetLastNumberOfThreads() const
 {
   return this->Bridge->GetStats().Threads;

@@ -181,11 +181,13 @@ public:
   ///@}
 
   ///@{
-  /// Figures of the last render: milliseconds, triangles, pixels shaded, threads used, the
-  /// model terms used ("ambient,diffuse,specular,attenuation") and the span kernel chosen.
+  /// Figures of the last render: milliseconds, triangles, pixels shaded, back faces skipped as
+  /// hidden behind the front faces, threads used, the model terms used
+  /// ("ambient,diffuse,specular,attenuation") and the span kernel chosen.
   double GetLastRenderMilliseconds() const;
   vtkIdType GetLastNumberOfTriangles() const;
   vtkIdType GetLastNumberOfShadedPixels() const;
+  vtkIdType GetLastNumberOfSkippedBackFaces() const;
   int GetLastNumberOfThreads() const;
   std::string GetLastTerms() const;
   std::string GetLastKernel() const;

@@ -255,13 +255,14 @@ bool Renderer::Render(
   this->BinTriangles(f, local);
   progress(0.3);
   const Clock::time_point binned = Clock::now();
+  std::vector<std::size_t> skippedPerBand(f.Bands, 0);
   this->For(std::size_t(f.Bands),
     [&](std::size_t begin, std::size_t end)
     {
       std::unique_ptr<Scratch> scratch = this->AcquireScratch();
       for (std::size_t band = begin; band < end; ++band)
       {
-        this->RasterizeBand(f, *scratch, int(band));
+        skippedPerBand[band] = this->RasterizeBand(f, *scratch, int(band));
       }
       this->ReleaseScratch(std::move(scratch));
     });
@@ -287,6 +288,10 @@ bool Renderer::Render(
     for (std::size_t count : shadedPerBand)
     {
       local.PixelsShaded += count;
+    }
+    for (std::size_t count : skippedPerBand)
+    {
+      local.BackFacesSkipped += count;
     }
     local.Threads = this->Threads;
     local.SetupMs = Milliseconds(start, setUp);
@@ -500,7 +505,10 @@ struct SpanPlanes
 
 // One span: each pixel's weights are the span start plus k steps (no error accumulates along a
 // span, and the value depends only on the pixel), its key from the key plane; the z-test keeps
-// the strictly nearer (ties keep the first drawn), and stores weights(b1, b2, key).
+// the strictly nearer, and of equal keys the triangle earlier in the band's list (the input
+// order), whatever order they are drawn in; it stores weights(b1, b2, key). Drawing the list in
+// order with "nearer wins, ties keep the first drawn" gives the same pixels, so the band may
+// draw its back-facing triangles last.
 template <class WeightsOf>
 SCANSHADE_ALWAYS_INLINE void ScanSpan(const RasterTarget& target, int row, int columnBegin,
   int columnEnd, const SpanPlanes& p, std::uint32_t stored, WeightsOf&& weightsOf)
@@ -523,7 +531,9 @@ SCANSHADE_ALWAYS_INLINE void ScanSpan(const RasterTarget& target, int row, int c
     const float b1 = b1Start + k * b1Step;
     const float b2 = b2Start + k * b2Step;
     const float key = p.K0 + b1 * p.K10 + b2 * p.K20;
-    if (key > keyRow[column])
+    if (key > keyRow[column] ||
+      (key == keyRow[column] &&
+        (stored & Renderer::kIdBits) < (triangleRow[column] & Renderer::kIdBits)))
     {
       keyRow[column] = key;
       triangleRow[column] = stored;
@@ -694,6 +704,111 @@ void ScanTriangleBatch(const TriangleBatch& b, const RasterTarget& target)
 namespace
 {
 
+// Hidden back faces. A band draws its front-facing triangles first and then skips each
+// back-facing one that provably loses the z-test at every pixel: its nearest possible key is
+// below the farthest key already drawn in every 8x8 tile its bounding box touches. On a closed
+// surface seen from outside that is nearly every back face away from the silhouette. The z-test
+// breaks ties by list position, so the result does not depend on the drawing order, and a
+// skipped triangle would have changed no pixel: images are the same bit for bit.
+constexpr int kTileSize = 8;
+
+// The smallest key of each tile of the band (-inf where a pixel is background), tiles in rows
+// of tileColumns; only columns some row of the band touched are read, the rest are -inf.
+void FarthestPerTile(const float* keys, int width, int rowBegin, int rowEnd, const int* rowFirst,
+  const int* rowLast, std::vector<float>& columnMin, std::vector<float>& tiles)
+{
+  const int tileColumns = (width + kTileSize - 1) / kTileSize;
+  const int tileRows = (rowEnd - rowBegin + kTileSize - 1) / kTileSize;
+  tiles.assign(std::size_t(tileColumns) * tileRows, -std::numeric_limits<float>::infinity());
+  columnMin.resize(std::size_t(width));
+  for (int tileRow = 0; tileRow < tileRows; ++tileRow)
+  {
+    const int first = rowBegin + tileRow * kTileSize;
+    const int last = std::min(rowEnd, first + kTileSize);
+    int low = width, high = 0;
+    for (int row = first; row < last; ++row)
+    {
+      low = std::min(low, rowFirst[row]);
+      high = std::max(high, rowLast[row]);
+    }
+    low = low / kTileSize * kTileSize;
+    high = std::min(width, (high + kTileSize - 1) / kTileSize * kTileSize);
+    if (low >= high)
+    {
+      continue;
+    }
+    float* __restrict minima = columnMin.data();
+    std::copy(keys + std::size_t(first) * width + low, keys + std::size_t(first) * width + high,
+      minima + low);
+    for (int row = first + 1; row < last; ++row)
+    {
+      const float* __restrict rowKeys = keys + std::size_t(row) * width;
+      for (int column = low; column < high; ++column) // [vectorised]: Core.Vectorisation checks it
+      {
+        minima[column] = rowKeys[column] < minima[column] ? rowKeys[column] : minima[column];
+      }
+    }
+    float* tileRowMinima = tiles.data() + std::size_t(tileRow) * tileColumns;
+    for (int tile = low / kTileSize; tile * kTileSize < high; ++tile)
+    {
+      float farthest = minima[tile * kTileSize];
+      for (int column = tile * kTileSize + 1; column < std::min(high, (tile + 1) * kTileSize);
+           ++column)
+      {
+        farthest = minima[column] < farthest ? minima[column] : farthest;
+      }
+      tileRowMinima[tile] = farthest;
+    }
+  }
+}
+
+// Whether a back-facing unclipped triangle loses the z-test at every pixel it could cover.
+// A pixel's key is K0 + b1 (K1 - K0) + b2 (K2 - K0) in float, from the weights at a covered
+// pixel centre, which are within the triangle up to roundings: the key exceeds the largest
+// corner key by at most a few float ulps of |K| plus (K differences) times the weights' excess.
+// That excess stays below 1e-3 only for triangles that are not slivers (twice the area at least
+// 1e-6 of the squared bounding box side: the weight planes keep about ten correct digits), not
+// tiny (side at least 1/16 pixel) and not far outside the image (|coordinates| <= 16384: the
+// coverage of a centre is decided within 1e-11 pixels); other triangles are drawn. The margin
+// below is ten times that bound. The bounding box is widened by a pixel, so a span end rounded
+// past a corner stays inside it.
+bool HiddenBackFace(const glm::dvec2 (&window)[3], const float (&key)[3], int width, int rowBegin,
+  int rowEnd, const std::vector<float>& tiles)
+{
+  const glm::dvec2 low = glm::min(glm::min(window[0], window[1]), window[2]);
+  const glm::dvec2 high = glm::max(glm::max(window[0], window[1]), window[2]);
+  const double side = std::max(high.x - low.x, high.y - low.y);
+  const double area2 = SignedArea2(window);
+  constexpr double kFar = 16384.0;
+  const bool wellShaped = side >= 1.0 / 16.0 && std::abs(area2) >= 1e-6 * side * side &&
+    low.x >= -kFar && low.y >= -kFar && high.x <= kFar && high.y <= kFar;
+  if (!wellShaped) // also false for NaN
+  {
+    return false;
+  }
+  const float nearest = std::max({ key[0], key[1], key[2] }) +
+    1e-5f * (std::abs(key[0]) + std::abs(key[1]) + std::abs(key[2])) +
+    1e-2f * (std::abs(key[1] - key[0]) + std::abs(key[2] - key[0]));
+  const int rowLow = std::max(rowBegin, static_cast<int>(std::floor(low.y)) - 1);
+  const int rowHigh = std::min(rowEnd - 1, static_cast<int>(std::floor(high.y)) + 1);
+  const int columnLow = std::max(0, static_cast<int>(std::floor(low.x)) - 1);
+  const int columnHigh = std::min(width - 1, static_cast<int>(std::floor(high.x)) + 1);
+  const int tileColumns = (width + kTileSize - 1) / kTileSize;
+  for (int tileRow = (rowLow - rowBegin) / kTileSize; tileRow <= (rowHigh - rowBegin) / kTileSize;
+       ++tileRow)
+  {
+    const float* row = tiles.data() + std::size_t(tileRow) * tileColumns;
+    for (int tile = columnLow / kTileSize; tile <= columnHigh / kTileSize; ++tile)
+    {
+      if (!(nearest < row[tile])) // NaN: not hidden
+      {
+        return false;
+      }
+    }
+  }
+  return true; // also when the widened box misses the band: nothing to cover
+}
+
 // What shading a pixel of one triangle needs, set up once per triangle and band: one entry per
 // entry of the band's triangle list, so nothing is set up twice and nothing evicts anything.
 // Only the shading mode's part is filled in; the entry is kept small (96 bytes) because a fine
@@ -770,6 +885,8 @@ constexpr std::size_t kPrefetchAbove = std::size_t(4) << 20;
 struct Renderer::Scratch
 {
   TriangleBatch Triangles;
+  std::vector<std::uint32_t> BackFacing; // list positions of the band's deferred back faces
+  std::vector<float> ColumnMin, TileFarthest;
   PixelBatch Batch; // shading rows, lighting Gouraud's vertices
   // The set-ups only grow and are cleared only when the generation counter wraps: each band
   // shading has a generation of its own, and entries of other generations are stale.
@@ -778,7 +895,7 @@ struct Renderer::Scratch
   std::uint32_t Generation = 0;
 };
 
-void Renderer::RasterizeBand(const Frame& f, Scratch& scratch, int band)
+std::size_t Renderer::RasterizeBand(const Frame& f, Scratch& scratch, int band)
 {
   const int width = f.Settings->Width;
   const int height = f.Settings->Height;
@@ -809,10 +926,33 @@ void Renderer::RasterizeBand(const Frame& f, Scratch& scratch, int band)
     batch.Count = 0;
   };
 
-  // Triangles are drawn in input order (ties keep the first drawn): a clipped one flushes the
-  // batch before it is scanned. Pixels store the triangle's position in the band's list.
+  auto add =
+    [&](std::uint32_t entry, const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2)
+  {
+    const int k = batch.Count++;
+    batch.X0[k] = v0.Window.x;
+    batch.Y0[k] = v0.Window.y;
+    batch.X1[k] = v1.Window.x;
+    batch.Y1[k] = v1.Window.y;
+    batch.X2[k] = v2.Window.x;
+    batch.Y2[k] = v2.Window.y;
+    batch.Key0[k] = v0.Key;
+    batch.Key1[k] = v1.Key;
+    batch.Key2[k] = v2.Key;
+    batch.Id[k] = entry;
+    if (batch.Count == TriangleBatch::kSize)
+    {
+      flush();
+    }
+  };
+
+  // Pixels store the triangle's position in the band's list; the z-test makes the drawing
+  // order irrelevant, so unclipped back faces wait until the front faces are drawn.
+  const bool skipHidden = !f.Settings->DrawHiddenBackFaces;
   std::vector<std::uint32_t>& order = this->BandTriangles[band];
+  std::vector<std::uint32_t>& backFacing = scratch.BackFacing;
   order.clear();
+  backFacing.clear();
   for (std::size_t chunk = 0; chunk < f.Chunks; ++chunk)
   {
     for (std::uint32_t t : this->Bins[chunk][band])
@@ -825,24 +965,17 @@ void Renderer::RasterizeBand(const Frame& f, Scratch& scratch, int band)
       const RasterVertex& v2 = this->VertexRaster[tri[2]];
       if ((v0.Outcode | v1.Outcode | v2.Outcode) == 0)
       {
-        const int k = batch.Count++;
-        batch.X0[k] = v0.Window.x;
-        batch.Y0[k] = v0.Window.y;
-        batch.X1[k] = v1.Window.x;
-        batch.Y1[k] = v1.Window.y;
-        batch.X2[k] = v2.Window.x;
-        batch.Y2[k] = v2.Window.y;
-        batch.Key0[k] = v0.Key;
-        batch.Key1[k] = v1.Key;
-        batch.Key2[k] = v2.Key;
-        batch.Id[k] = entry;
-        if (batch.Count == TriangleBatch::kSize)
+        // The set-up's signed area, by the same operations: negative is back-facing.
+        const double area2 = (v1.Window.x - v0.Window.x) * (v2.Window.y - v0.Window.y) -
+          (v2.Window.x - v0.Window.x) * (v1.Window.y - v0.Window.y);
+        if (skipHidden && area2 < 0.0)
         {
-          flush();
+          backFacing.push_back(entry);
+          continue;
         }
+        add(entry, v0, v1, v2);
         continue;
       }
-      flush();
       RasterTriangle rt;
       // Clipped: the polygon is re-derived here exactly as when binning (same operations, same
       // result) and fanned into triangles that carry their corners' input barycentrics.
@@ -862,6 +995,32 @@ void Renderer::RasterizeBand(const Frame& f, Scratch& scratch, int band)
     }
   }
   flush();
+  if (backFacing.empty())
+  {
+    return 0;
+  }
+  FarthestPerTile(this->PixelKey.data(), width, rowBegin, rowEnd, this->RowFirst.data(),
+    this->RowLast.data(), scratch.ColumnMin, scratch.TileFarthest);
+  std::size_t skipped = 0;
+  for (std::uint32_t entry : backFacing)
+  {
+    const glm::u32vec3& tri = mesh.Triangles[order[entry]];
+    const RasterVertex& v0 = this->VertexRaster[tri[0]];
+    const RasterVertex& v1 = this->VertexRaster[tri[1]];
+    const RasterVertex& v2 = this->VertexRaster[tri[2]];
+    const glm::dvec2 window[3] = { v0.Window, v1.Window, v2.Window };
+    const float key[3] = { v0.Key, v1.Key, v2.Key };
+    if (!HiddenBackFace(window, key, width, rowBegin, rowEnd, scratch.TileFarthest))
+    {
+      add(entry, v0, v1, v2);
+    }
+    else
+    {
+      ++skipped;
+    }
+  }
+  flush();
+  return skipped;
 }
 
 // The per-pixel kernels. Everything a scene does not need is decided before the pixel loop:

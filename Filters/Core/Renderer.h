@@ -69,6 +69,9 @@ struct RenderSettings
   /// Tests only: shade with the general kernel instead of the one specialised for the scene
   /// (the two give bit-identical images).
   bool GeneralKernel = false;
+  /// Tests only: scan-convert every back-facing triangle instead of skipping those provably
+  /// hidden behind what the front-facing ones drew (the two give bit-identical images).
+  bool DrawHiddenBackFaces = false;
 };
 
 struct Scene
@@ -89,6 +92,7 @@ struct RenderStats
 {
   std::size_t Triangles = 0;
   std::size_t TrianglesClipped = 0;
+  std::size_t BackFacesSkipped = 0; // proved hidden by the front faces, not scan-converted
   std::size_t PixelsShaded = 0;
   int Threads = 1;
   double SetupMs = 0.0;
@@ -136,7 +140,8 @@ private:
   void SetUpVertices(const Frame& f);
   void LightVertices(const Frame& f, Scratch& scratch, std::size_t begin, std::size_t end);
   void BinTriangles(const Frame& f, RenderStats& stats);
-  void RasterizeBand(const Frame& f, Scratch& scratch, int band);
+  // Returns the back faces it skipped as hidden.
+  std::size_t RasterizeBand(const Frame& f, Scratch& scratch, int band);
   std::size_t ShadeBand(const Frame& f, Scratch& scratch, int band);
   // Working memory of one task that runs concurrently with others (set-up caches, batches),
   // lent out and returned per task and kept between frames: nothing large is allocated per
