@@ -380,17 +380,21 @@ void Renderer::BinTriangles(const Frame& f, RenderStats& stats)
   const TriangleMesh& mesh = *f.Input->Mesh;
   const int width = f.Settings->Width;
   const int height = f.Settings->Height;
-  this->Bins.resize(f.Chunks);
   this->BandTriangles.resize(f.Bands);
   this->ChunkClipped.assign(f.Chunks, 0);
-  for (auto& chunk : this->Bins)
+  for (auto* bins : { &this->Bins, &this->BackBins })
   {
-    chunk.resize(f.Bands);
-    for (auto& band : chunk)
+    bins->resize(f.Chunks);
+    for (auto& chunk : *bins)
     {
-      band.clear(); // keeps its capacity for the next frame
+      chunk.resize(f.Bands);
+      for (auto& band : chunk)
+      {
+        band.clear(); // keeps its capacity for the next frame
+      }
     }
   }
+  const bool deferBackFaces = !f.Settings->DrawHiddenBackFaces;
 
   this->For(f.Chunks,
     [&](std::size_t chunkBegin, std::size_t chunkEnd)
@@ -411,7 +415,8 @@ void Renderer::BinTriangles(const Frame& f, RenderStats& stats)
           }
           glm::dvec2 window[kMaxClippedVertices];
           int corners = 3;
-          if ((o0 | o1 | o2) == 0)
+          const bool clipped = (o0 | o1 | o2) != 0;
+          if (!clipped)
           {
             for (int k = 0; k < 3; ++k)
             {
@@ -461,9 +466,13 @@ void Renderer::BinTriangles(const Frame& f, RenderStats& stats)
           {
             continue;
           }
+          // Unclipped back faces wait in bins of their own until the front faces are drawn (the
+          // set-up's signed area, by the same operations).
+          auto& bins =
+            deferBackFaces && !clipped && SignedArea2(window) < 0.0 ? this->BackBins : this->Bins;
           for (int band = rowBegin / kBandHeight; band <= (rowEnd - 1) / kBandHeight; ++band)
           {
-            this->Bins[chunk][band].push_back(static_cast<std::uint32_t>(t));
+            bins[chunk][band].push_back(static_cast<std::uint32_t>(t));
           }
         }
       }
@@ -491,9 +500,20 @@ struct RasterTarget
   glm::vec2* Weights;
   int* RowFirst; // the columns each row's spans covered, widened span by span
   int* RowLast;
-  bool Perspective;        // key = 1/w
-  bool PerspectiveWeights; // attributes interpolated perspective-correctly
+  const std::uint32_t* Order; // the band's triangle list, which stored entries index
+  bool Perspective;           // key = 1/w
+  bool PerspectiveWeights;    // attributes interpolated perspective-correctly
 };
+
+// On an exact tie of keys at a pixel, whether the triangle drawn now (stored) comes before the
+// one the pixel holds in the input, so that it wins as it would drawing in input order. A
+// background pixel (key -inf) holds a stale entry, never compared.
+SCANSHADE_ALWAYS_INLINE bool EarlierInInput(
+  const RasterTarget& target, std::uint32_t stored, std::uint32_t held, float heldKey)
+{
+  return heldKey != -std::numeric_limits<float>::infinity() &&
+    target.Order[stored & Renderer::kIdBits] < target.Order[held & Renderer::kIdBits];
+}
 
 // A triangle's weight and key planes in the image, about its corner 0.
 struct SpanPlanes
@@ -505,8 +525,8 @@ struct SpanPlanes
 
 // One span: each pixel's weights are the span start plus k steps (no error accumulates along a
 // span, and the value depends only on the pixel), its key from the key plane; the z-test keeps
-// the strictly nearer, and of equal keys the triangle earlier in the band's list (the input
-// order), whatever order they are drawn in; it stores weights(b1, b2, key). Drawing the list in
+// the strictly nearer, and of equal keys the triangle earlier in the input, whatever order they
+// are drawn in; it stores weights(b1, b2, key). Drawing the list in
 // order with "nearer wins, ties keep the first drawn" gives the same pixels, so the band may
 // draw its back-facing triangles last.
 template <class WeightsOf>
@@ -533,7 +553,7 @@ SCANSHADE_ALWAYS_INLINE void ScanSpan(const RasterTarget& target, int row, int c
     const float key = p.K0 + b1 * p.K10 + b2 * p.K20;
     if (key > keyRow[column] ||
       (key == keyRow[column] &&
-        (stored & Renderer::kIdBits) < (triangleRow[column] & Renderer::kIdBits)))
+        EarlierInInput(target, stored, triangleRow[column], keyRow[column])))
     {
       keyRow[column] = key;
       triangleRow[column] = stored;
@@ -708,7 +728,7 @@ namespace
 // back-facing one that provably loses the z-test at every pixel: its nearest possible key is
 // below the farthest key already drawn in every 8x8 tile its bounding box touches. On a closed
 // surface seen from outside that is nearly every back face away from the silhouette. The z-test
-// breaks ties by list position, so the result does not depend on the drawing order, and a
+// breaks ties by input position, so the result does not depend on the drawing order, and a
 // skipped triangle would have changed no pixel: images are the same bit for bit.
 constexpr int kTileSize = 8;
 
@@ -885,7 +905,6 @@ constexpr std::size_t kPrefetchAbove = std::size_t(4) << 20;
 struct Renderer::Scratch
 {
   TriangleBatch Triangles;
-  std::vector<std::uint32_t> BackFacing; // list positions of the band's deferred back faces
   std::vector<float> ColumnMin, TileFarthest;
   PixelBatch Batch; // shading rows, lighting Gouraud's vertices
   // The set-ups only grow and are cleared only when the generation counter wraps: each band
@@ -912,10 +931,20 @@ std::size_t Renderer::RasterizeBand(const Frame& f, Scratch& scratch, int band)
     this->RowFirst[row] = width;
     this->RowLast[row] = 0;
   }
+  // Pixels store the triangle's position in the band's list; the z-test makes the drawing
+  // order irrelevant, so the unclipped back faces binned apart are drawn last, if at all.
+  std::vector<std::uint32_t>& order = this->BandTriangles[band];
+  order.clear();
+  std::size_t binned = 0;
+  for (std::size_t chunk = 0; chunk < f.Chunks; ++chunk)
+  {
+    binned += this->Bins[chunk][band].size() + this->BackBins[chunk][band].size();
+  }
+  order.reserve(binned); // target.Order stays valid while the list grows
   const bool perspective = !f.Input->View.Parallel;
   const RasterTarget target{ width, this->PixelKey.data(), this->PixelTriangle.data(),
-    this->PixelWeights.data(), this->RowFirst.data(), this->RowLast.data(), perspective,
-    f.Settings->Interpolate == Interpolation::PerspectiveCorrect };
+    this->PixelWeights.data(), this->RowFirst.data(), this->RowLast.data(), order.data(),
+    perspective, f.Settings->Interpolate == Interpolation::PerspectiveCorrect };
   const TriangleMesh& mesh = *f.Input->Mesh;
   TriangleBatch& batch = scratch.Triangles;
   batch.Count = 0;
@@ -946,13 +975,6 @@ std::size_t Renderer::RasterizeBand(const Frame& f, Scratch& scratch, int band)
     }
   };
 
-  // Pixels store the triangle's position in the band's list; the z-test makes the drawing
-  // order irrelevant, so unclipped back faces wait until the front faces are drawn.
-  const bool skipHidden = !f.Settings->DrawHiddenBackFaces;
-  std::vector<std::uint32_t>& order = this->BandTriangles[band];
-  std::vector<std::uint32_t>& backFacing = scratch.BackFacing;
-  order.clear();
-  backFacing.clear();
   for (std::size_t chunk = 0; chunk < f.Chunks; ++chunk)
   {
     for (std::uint32_t t : this->Bins[chunk][band])
@@ -965,14 +987,6 @@ std::size_t Renderer::RasterizeBand(const Frame& f, Scratch& scratch, int band)
       const RasterVertex& v2 = this->VertexRaster[tri[2]];
       if ((v0.Outcode | v1.Outcode | v2.Outcode) == 0)
       {
-        // The set-up's signed area, by the same operations: negative is back-facing.
-        const double area2 = (v1.Window.x - v0.Window.x) * (v2.Window.y - v0.Window.y) -
-          (v2.Window.x - v0.Window.x) * (v1.Window.y - v0.Window.y);
-        if (skipHidden && area2 < 0.0)
-        {
-          backFacing.push_back(entry);
-          continue;
-        }
         add(entry, v0, v1, v2);
         continue;
       }
@@ -995,28 +1009,31 @@ std::size_t Renderer::RasterizeBand(const Frame& f, Scratch& scratch, int band)
     }
   }
   flush();
-  if (backFacing.empty())
+  if (order.size() == binned)
   {
-    return 0;
+    return 0; // no back face waits
   }
   FarthestPerTile(this->PixelKey.data(), width, rowBegin, rowEnd, this->RowFirst.data(),
     this->RowLast.data(), scratch.ColumnMin, scratch.TileFarthest);
   std::size_t skipped = 0;
-  for (std::uint32_t entry : backFacing)
+  for (std::size_t chunk = 0; chunk < f.Chunks; ++chunk)
   {
-    const glm::u32vec3& tri = mesh.Triangles[order[entry]];
-    const RasterVertex& v0 = this->VertexRaster[tri[0]];
-    const RasterVertex& v1 = this->VertexRaster[tri[1]];
-    const RasterVertex& v2 = this->VertexRaster[tri[2]];
-    const glm::dvec2 window[3] = { v0.Window, v1.Window, v2.Window };
-    const float key[3] = { v0.Key, v1.Key, v2.Key };
-    if (!HiddenBackFace(window, key, width, rowBegin, rowEnd, scratch.TileFarthest))
+    for (std::uint32_t t : this->BackBins[chunk][band])
     {
+      const glm::u32vec3& tri = mesh.Triangles[t];
+      const RasterVertex& v0 = this->VertexRaster[tri[0]];
+      const RasterVertex& v1 = this->VertexRaster[tri[1]];
+      const RasterVertex& v2 = this->VertexRaster[tri[2]];
+      const glm::dvec2 window[3] = { v0.Window, v1.Window, v2.Window };
+      const float key[3] = { v0.Key, v1.Key, v2.Key };
+      if (HiddenBackFace(window, key, width, rowBegin, rowEnd, scratch.TileFarthest))
+      {
+        ++skipped;
+        continue;
+      }
+      const auto entry = static_cast<std::uint32_t>(order.size());
+      order.push_back(t);
       add(entry, v0, v1, v2);
-    }
-    else
-    {
-      ++skipped;
     }
   }
   flush();

@@ -187,8 +187,10 @@ private:
   int KeyWidth = 0; // the image size the keys and row ranges describe
   int KeyHeight = 0;
 
-  // Bins[chunk][band]: triangle ids of a chunk of the input touching a band, in input order.
+  // Bins[chunk][band]: triangle ids of a chunk of the input touching a band, in input order;
+  // BackBins the same for unclipped back faces, drawn after the rest unless hidden.
   std::vector<std::vector<std::vector<std::uint32_t>>> Bins;
+  std::vector<std::vector<std::vector<std::uint32_t>>> BackBins;
   // BandTriangles[band]: the band's binned triangles in drawing order. Scan conversion stores
   // a pixel's position in this list, not its triangle id, so that shading keeps one set-up per
   // entry in a dense array instead of hashing ids.
