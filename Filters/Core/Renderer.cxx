@@ -395,20 +395,27 @@ void Renderer::BinTriangles(const Frame& f, RenderStats& stats)
     }
   }
   const bool deferBackFaces = !f.Settings->DrawHiddenBackFaces;
+  const bool cull = f.Settings->BackfaceCulling;
 
   this->For(f.Chunks,
-    [&](std::size_t chunkBegin, std::size_t chunkEnd)
+    [&, width, height, deferBackFaces, cull](std::size_t chunkBegin, std::size_t chunkEnd)
     {
+      // Locals, not members read through this: the bins' push_back could alias them, so the
+      // compiler would reload each of them for every triangle.
+      const glm::u32vec3* triangles = mesh.Triangles.data();
+      const RasterVertex* vertices = this->VertexRaster.data();
       for (std::size_t chunk = chunkBegin; chunk < chunkEnd; ++chunk)
       {
         const std::size_t first = chunk * kChunkSize;
         const std::size_t last = std::min(first + kChunkSize, mesh.Triangles.size());
+        std::vector<std::uint32_t>* front = this->Bins[chunk].data();
+        std::vector<std::uint32_t>* back = this->BackBins[chunk].data();
         for (std::size_t t = first; t < last; ++t)
         {
-          const glm::u32vec3& tri = mesh.Triangles[t];
-          const unsigned o0 = this->VertexRaster[tri[0]].Outcode;
-          const unsigned o1 = this->VertexRaster[tri[1]].Outcode;
-          const unsigned o2 = this->VertexRaster[tri[2]].Outcode;
+          const glm::u32vec3& tri = triangles[t];
+          const unsigned o0 = vertices[tri[0]].Outcode;
+          const unsigned o1 = vertices[tri[1]].Outcode;
+          const unsigned o2 = vertices[tri[2]].Outcode;
           if (o0 & o1 & o2)
           {
             continue; // wholly in front of the near plane or beyond the far plane
@@ -420,7 +427,7 @@ void Renderer::BinTriangles(const Frame& f, RenderStats& stats)
           {
             for (int k = 0; k < 3; ++k)
             {
-              window[k] = this->VertexRaster[tri[k]].Window;
+              window[k] = vertices[tri[k]].Window;
             }
           }
           else
@@ -444,7 +451,7 @@ void Renderer::BinTriangles(const Frame& f, RenderStats& stats)
             low = glm::min(low, window[k]);
             high = glm::max(high, window[k]);
           }
-          if (f.Settings->BackfaceCulling)
+          if (cull)
           {
             double area2 = 0.0; // shoelace: positive when counter-clockwise (front facing)
             for (int k = 0; k < corners; ++k)
@@ -468,11 +475,11 @@ void Renderer::BinTriangles(const Frame& f, RenderStats& stats)
           }
           // Unclipped back faces wait in bins of their own until the front faces are drawn (the
           // set-up's signed area, by the same operations).
-          auto& bins =
-            deferBackFaces && !clipped && SignedArea2(window) < 0.0 ? this->BackBins : this->Bins;
+          std::vector<std::uint32_t>* bins =
+            deferBackFaces && !clipped && SignedArea2(window) < 0.0 ? back : front;
           for (int band = rowBegin / kBandHeight; band <= (rowEnd - 1) / kBandHeight; ++band)
           {
-            bins[chunk][band].push_back(static_cast<std::uint32_t>(t));
+            bins[band].push_back(static_cast<std::uint32_t>(t));
           }
         }
       }
