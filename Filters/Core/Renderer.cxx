@@ -1311,6 +1311,24 @@ struct Renderer::Kernels
     const glm::vec3 parallelView = c.F->ParallelViewVector;
     const std::size_t width = std::size_t(c.F->Settings->Width);
     PixelBatch& batch = *c.Batch;
+    // Every array through a local pointer: the uint8_t mask may alias anything, so after each
+    // store to it the compiler would reload whatever it reached through c, r or batch.
+    const float* const keys = r.PixelKey.data();
+    const std::uint32_t* const pixelTriangles = r.PixelTriangle.data();
+    const glm::vec2* const pixelWeights = r.PixelWeights.data();
+    TriangleSetup* const setUps = c.SetUps;
+    const std::uint32_t generation = c.Generation;
+    float* const intensityOut = c.Intensity;
+    float* const depthOut = c.Depth;
+    std::uint8_t* const maskOut = c.Mask;
+    const bool clamp = c.Clamp;
+    std::size_t* const gatheredPixel = batch.Pixel.data();
+    float* const nx = batch.Nx;
+    float* const ny = batch.Ny;
+    float* const nz = batch.Nz;
+    float* const px = batch.Px;
+    float* const py = batch.Py;
+    float* const pz = batch.Pz;
     std::size_t shaded = 0;
     for (int row = rowBegin; row < rowEnd; ++row)
     {
@@ -1327,19 +1345,19 @@ struct Renderer::Kernels
       std::size_t gathered = 0;
       for (std::size_t pixel = rowOffset + first; pixel < rowOffset + last; ++pixel)
       {
-        const float key = r.PixelKey[pixel];
+        const float key = keys[pixel];
         if (key == -std::numeric_limits<float>::infinity())
         {
           FillBackground(c, pixel, pixel + 1);
           continue;
         }
-        const std::uint32_t stored = r.PixelTriangle[pixel];
+        const std::uint32_t stored = pixelTriangles[pixel];
         const std::uint32_t entry = stored & kIdBits;
-        TriangleSetup& s = c.SetUps[entry];
-        if (s.Generation != c.Generation)
+        TriangleSetup& s = setUps[entry];
+        if (s.Generation != generation)
         {
           SetUp(c, stored, s);
-          s.Generation = c.Generation;
+          s.Generation = generation;
         }
         // Depth straight from the key: clip w is the eye depth along the view direction
         // (vtkCamera's and glm's projections), and the key is 1/w interpolated linearly in the
@@ -1354,7 +1372,7 @@ struct Renderer::Kernels
           FillBackground(c, pixel, pixel + 1);
           continue;
         }
-        glm::vec2 w = r.PixelWeights[pixel];
+        glm::vec2 w = pixelWeights[pixel];
         if (!(stored & kClippedBit))
         {
           if (Perspective && PerspectiveWeights)
@@ -1367,8 +1385,8 @@ struct Renderer::Kernels
           w.x = ClampWeight(w.x, 1.0f);
           w.y = ClampWeight(w.y, 1.0f - w.x);
         }
-        c.Depth[pixel] = depth;
-        c.Mask[pixel] = 1;
+        depthOut[pixel] = depth;
+        maskOut[pixel] = 1;
         ++shaded;
         float value;
         if (Mode == ShadingMode::Flat)
@@ -1396,13 +1414,13 @@ struct Renderer::Kernels
           const glm::vec3 p = phong.P0 + w.x * phong.P10 + w.y * phong.P20;
           if (batched)
           {
-            batch.Pixel[gathered] = pixel;
-            batch.Nx[gathered] = n.x;
-            batch.Ny[gathered] = n.y;
-            batch.Nz[gathered] = n.z;
-            batch.Px[gathered] = p.x;
-            batch.Py[gathered] = p.y;
-            batch.Pz[gathered] = p.z;
+            gatheredPixel[gathered] = pixel;
+            nx[gathered] = n.x;
+            ny[gathered] = n.y;
+            nz[gathered] = n.z;
+            px[gathered] = p.x;
+            py[gathered] = p.y;
+            pz[gathered] = p.z;
             ++gathered;
             continue;
           }
@@ -1416,15 +1434,16 @@ struct Renderer::Kernels
             ParallelView ? parallelView : TowardsViewer(p.x, p.y, p.z, parallelView);
           value = model.Evaluate(p, n, v);
         }
-        c.Intensity[pixel] = c.Clamp ? std::min(std::max(value, 0.0f), 1.0f) : value;
+        intensityOut[pixel] = clamp ? std::min(std::max(value, 0.0f), 1.0f) : value;
       }
       if (batched && gathered > 0)
       {
         LightBatch<ParallelView, Light, Specular>(model, batch, gathered);
+        const float* const values = batch.Value;
         for (std::size_t k = 0; k < gathered; ++k)
         {
-          const float value = batch.Value[k];
-          c.Intensity[batch.Pixel[k]] = c.Clamp ? std::min(std::max(value, 0.0f), 1.0f) : value;
+          const float value = values[k];
+          intensityOut[gatheredPixel[k]] = clamp ? std::min(std::max(value, 0.0f), 1.0f) : value;
         }
       }
     }
