@@ -690,14 +690,22 @@ bool RenderBridge::Render(
   vtkSMPTools::LocalScope(vtkSMPTools::Config{ threads, useBackend, false },
     [&]()
     {
+      const int threadsUsed = vtkSMPTools::GetEstimatedNumberOfThreads();
       this->Core.SetParallelFor(
-        [](std::size_t count, const std::function<void(std::size_t, std::size_t)>& body)
+        [threadsUsed](std::size_t count, const std::function<void(std::size_t, std::size_t)>& body)
         {
+          if (threadsUsed <= 1)
+          {
+            // VTK 9.2's STDThread backend starts a pool even for one thread: about 70 us per
+            // stage for nothing.
+            body(0, count);
+            return;
+          }
           vtkSMPTools::For(0, static_cast<vtkIdType>(count),
             [&body](vtkIdType begin, vtkIdType end)
             { body(std::size_t(begin), std::size_t(end)); });
         },
-        vtkSMPTools::GetEstimatedNumberOfThreads());
+        threadsUsed);
       rendered = this->Core.Render(scene, settings, this->Frame, &this->Stats);
     });
   this->Frame.ExternalIntensity = nullptr;
