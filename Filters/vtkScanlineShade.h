@@ -182,7 +182,7 @@ public:
 
   ///@{
   /// Figures of the last render: milliseconds, triangles, pixels shaded, back faces skipped as
-  /// hidden behind the front faces, threads used, the model terms used
+  /// hidden behind the front faces (per band they touch), threads used, the model terms used
   /// ("ambient,diffuse,specular,attenuation") and the span kernel chosen.
   double GetLastRenderMilliseconds() const;
   vtkIdType GetLastNumberOfTriangles() const;

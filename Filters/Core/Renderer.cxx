@@ -533,9 +533,9 @@ struct SpanPlanes
 // One span: each pixel's weights are the span start plus k steps (no error accumulates along a
 // span, and the value depends only on the pixel), its key from the key plane; the z-test keeps
 // the strictly nearer, and of equal keys the triangle earlier in the input, whatever order they
-// are drawn in; it stores weights(b1, b2, key). Drawing the list in
-// order with "nearer wins, ties keep the first drawn" gives the same pixels, so the band may
-// draw its back-facing triangles last.
+// are drawn in; it stores weights(b1, b2, key). Drawing every triangle in input order with
+// "nearer wins, ties keep the first drawn" gives the same pixels, so a band may draw its back
+// faces last.
 template <class WeightsOf>
 SCANSHADE_ALWAYS_INLINE void ScanSpan(const RasterTarget& target, int row, int columnBegin,
   int columnEnd, const SpanPlanes& p, std::uint32_t stored, WeightsOf&& weightsOf)

@@ -92,7 +92,9 @@ struct RenderStats
 {
   std::size_t Triangles = 0;
   std::size_t TrianglesClipped = 0;
-  std::size_t BackFacesSkipped = 0; // proved hidden by the front faces, not scan-converted
+  // Back faces not scan-converted in a band because its front faces hide them there, counted
+  // per band (a triangle across two bands may count twice).
+  std::size_t BackFacesSkipped = 0;
   std::size_t PixelsShaded = 0;
   int Threads = 1;
   double SetupMs = 0.0;
