@@ -1,12 +1,13 @@
 // libFuzzer target (issue 7): bytes -> a mesh, a camera, lights, a material and render settings;
-// runs the core renderer (twice, with opposite band schedules) and, when built with the VTK
+// runs the core renderer (three times: opposite band schedules, and every back face drawn
+// instead of the hidden ones skipped) and, when built with the VTK
 // module, vtkBoundaryAwareNormals on the same mesh. Crashes, sanitizer reports and these
 // oracles fail the run:
 //  - Render accepts every size 1..48 and the frame has that size;
 //  - Mask is 0 or 1; uncovered pixels hold the background and Depth +inf;
 //  - when the scene is finite (and within float range once eye-relative), no NaN or Inf in
 //    Intensity and no NaN in Depth; clamped intensities lie in [0,1];
-//  - the two band schedules give bit-identical frames;
+//  - the two band schedules, and drawing every back face, give bit-identical frames;
 //  - normals from vtkBoundaryAwareNormals are finite, of unit length or zero, for finite input.
 // Byte layout: see Reader below; every read past the end yields zeros, so any input is valid.
 #include "Renderer.h"
@@ -44,7 +45,7 @@ using namespace scanshade;
   {                                                                                                \
     if (!(condition))                                                                              \
     {                                                                                              \
-      std::fprintf(stderr, "%s:%d: oracle failed: %s\n", __FILE__, __LINE__, #condition);        \
+      std::fprintf(stderr, "%s:%d: oracle failed: %s\n", __FILE__, __LINE__, #condition);          \
       std::abort();                                                                                \
     }                                                                                              \
   } while (0)
@@ -69,8 +70,8 @@ struct Reader
       value = this->Short() / 1024.0 * std::pow(10.0, int(this->Byte() % 61) - 30);
     else if (kind < 248)
     {
-      static const double specials[] = { 0.0, -0.0, 1.0, -1.0, 0.5, 1e-7, 1e-38, 1e-300, 1e6,
-        -1e6, 1e9, 1e15, 1e30, -1e30, 3.5e38, 1e300 };
+      static const double specials[] = { 0.0, -0.0, 1.0, -1.0, 0.5, 1e-7, 1e-38, 1e-300, 1e6, -1e6,
+        1e9, 1e15, 1e30, -1e30, 3.5e38, 1e300 };
       value = specials[this->Byte() % 16];
     }
     else
@@ -307,6 +308,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   FrameBuffer b;
   FUZZ_ASSERT(backward.Render(scene, in.Settings, b));
   FUZZ_ASSERT(SameBits(a, b, std::size_t(in.Settings.Width) * in.Settings.Height));
+
+  // Every back face drawn, in input order, instead of the hidden ones skipped: the same bits.
+  RenderSettings everyBackFace = in.Settings;
+  everyBackFace.DrawHiddenBackFaces = true;
+  FrameBuffer c;
+  FUZZ_ASSERT(forward.Render(scene, everyBackFace, c));
+  FUZZ_ASSERT(SameBits(a, c, std::size_t(in.Settings.Width) * in.Settings.Height));
 
 #ifdef SCANSHADE_FUZZ_NORMALS
   RunNormals(in);
