@@ -796,9 +796,11 @@ void FarthestPerTile(const float* keys, int width, int rowBegin, int rowEnd, con
 // That excess stays below 1e-3 only for triangles that are not slivers (twice the area at least
 // 1e-6 of the squared bounding box side: the weight planes keep about ten correct digits), not
 // tiny (side at least 1/16 pixel) and not far outside the image (|coordinates| <= 16384: the
-// coverage of a centre is decided within 1e-11 pixels); other triangles are drawn. The margin
-// below is ten times that bound. The bounding box is widened by a pixel, so a span end rounded
-// past a corner stays inside it.
+// coverage of a centre is decided within about 2e-11 pixels); other triangles are drawn. The
+// margin below is ten times that bound. Keys must not all be subnormal: there each operation
+// rounds by a fixed step the relative margin does not cover (with the largest |K| at least
+// FLT_MIN the margin is above 80 such steps). The bounding box is widened by a pixel, so a span
+// end rounded past a corner stays inside it.
 bool HiddenBackFace(const glm::dvec2 (&window)[3], const float (&key)[3], int width, int rowBegin,
   int rowEnd, const std::vector<float>& tiles)
 {
@@ -810,6 +812,11 @@ bool HiddenBackFace(const glm::dvec2 (&window)[3], const float (&key)[3], int wi
   const bool wellShaped = side >= 1.0 / 16.0 && std::abs(area2) >= 1e-6 * side * side &&
     low.x >= -kFar && low.y >= -kFar && high.x <= kFar && high.y <= kFar;
   if (!wellShaped) // also false for NaN
+  {
+    return false;
+  }
+  const float largest = std::max({ std::abs(key[0]), std::abs(key[1]), std::abs(key[2]) });
+  if (!(largest >= std::numeric_limits<float>::min())) // also false for NaN
   {
     return false;
   }

@@ -67,7 +67,8 @@ int main()
   const double aspect = 160.0 / 120.0;
   const TriangleMesh sphere = coretest::UvSphere(40, 60);
 
-  // A closed sphere from outside, perspective and parallel: most back faces are skipped (six
+  // A closed sphere from outside, perspective and parallel, and at a size whose last tiles and
+  // band are partial: most back faces are skipped (six
   // renders each; half the triangles face away, most of them well inside the silhouette; the
   // tiny ones at the poles are always drawn).
   for (bool parallel : { false, true })
@@ -76,6 +77,10 @@ int main()
       sphere, LookAt({ 0.3, 0.4, 2.0 }, { 0.0, 0.0, 0.0 }, 40.0, aspect, 0.5, 10.0, parallel, 0.7));
     const Outcome outcome = Compare(scene, settings);
     CHECK(outcome.Same);
+    RenderSettings odd = settings;
+    odd.Width = 157;
+    odd.Height = 101;
+    CHECK(Compare(scene, odd).Same);
     std::cout << "sphere from outside: " << outcome.Skipped << " of 6 x " << sphere.Triangles.size()
               << " skipped\n";
     CHECK(outcome.Skipped > 6 * sphere.Triangles.size() / 4);
@@ -147,6 +152,20 @@ int main()
         CHECK(outcome.Same);
         CHECK(gap < 0.0 ? outcome.Skipped >= 6 : outcome.Skipped == 0);
       }
+    }
+    // The same layers 1e-41 from a parallel camera: subnormal keys, whose roundings are fixed
+    // steps the relative margin does not cover; nothing may be skipped there.
+    for (double gap : { 1e-43, -1e-43 })
+    {
+      for (int k = 3; k < 6; ++k)
+      {
+        layers.Points[k].z = gap;
+      }
+      const Scene scene = MakeScene(layers,
+        LookAt({ 0.0, 0.0, 1e-41 }, { 0.0, 0.0, 0.0 }, 50.0, aspect, 1e-45, 1.0, true, 1.0));
+      const Outcome outcome = Compare(scene, settings);
+      CHECK(outcome.Same);
+      CHECK(outcome.Skipped == 0);
     }
   }
 
