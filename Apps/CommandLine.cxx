@@ -75,8 +75,8 @@ std::array<int, 2> ParseImageSize(const std::string& text, const std::string& op
   constexpr long long cap = 16384LL * 16384LL;
   if (static_cast<long long>(width) * height > cap)
   {
-    throw UsageError(option + " " + text +
-      " is beyond the memory cap of 16384x16384 pixels (25 bytes a pixel)");
+    throw UsageError(
+      option + " " + text + " is beyond the memory cap of 16384x16384 pixels (25 bytes a pixel)");
   }
   return { width, height };
 }

@@ -25,13 +25,13 @@ void Shininess()
 {
   // 0^0 = 1: with t = 0 the highlight term is ks wherever n.s > 0, even where v.r <= 0.
   {
-    IlluminationModel model(MakeMaterial(0.0, 0.0, 1.0, 0.0), { Directional({ 0, 0, -1 }) },
-      glm::dvec3(0.0, 0.0, 10.0));
+    IlluminationModel model(
+      MakeMaterial(0.0, 0.0, 1.0, 0.0), { Directional({ 0, 0, -1 }) }, glm::dvec3(0.0, 0.0, 10.0));
     const glm::vec3 n(0, 0, 1);
-    CHECK(model.Evaluate(glm::vec3(0), n, glm::vec3(1, 0, 0)) == 1.0f);          // v.r = 0
+    CHECK(model.Evaluate(glm::vec3(0), n, glm::vec3(1, 0, 0)) == 1.0f);                  // v.r = 0
     CHECK(model.Evaluate(glm::vec3(0), n, glm::normalize(glm::vec3(1, 0, -1))) == 1.0f); // < 0
-    IlluminationModel huge(MakeMaterial(0.0, 0.0, 1.0, 1e6), { Directional({ 0, 0, -1 }) },
-      glm::dvec3(0.0, 0.0, 10.0));
+    IlluminationModel huge(
+      MakeMaterial(0.0, 0.0, 1.0, 1e6), { Directional({ 0, 0, -1 }) }, glm::dvec3(0.0, 0.0, 10.0));
     CHECK(huge.Evaluate(glm::vec3(0), n, n) == 1.0f); // on the mirror direction: 1^1e6 = 1
     const float off = huge.Evaluate(glm::vec3(0), n, glm::normalize(glm::vec3(0.1f, 0, 1)));
     CHECK(off == 0.0f); // underflows to 0, not NaN
@@ -103,8 +103,8 @@ void LightOnSurface()
     // Exactly on the light: s falls back to n, the denominator is floored at
     // kMinAttenuationDenominator, so the factor is 1/kMinAttenuationDenominator.
     const double ka = 0.1, kd = 0.6, ks = 0.3;
-    IlluminationModel model(MakeMaterial(ka, kd, ks, 10.0), { Point({ 0, 0, -3 }, law) },
-      glm::dvec3(0.0, 0.0, 3.0));
+    IlluminationModel model(
+      MakeMaterial(ka, kd, ks, 10.0), { Point({ 0, 0, -3 }, law) }, glm::dvec3(0.0, 0.0, 3.0));
     const glm::vec3 p(0, 0, -6); // the light, eye-relative
     const float v = model.Evaluate(p, n, n);
     const double expected = ka + (kd + ks) / kMinAttenuationDenominator;
@@ -162,9 +162,8 @@ void LightOnSurface()
           }
           else
           {
-            Figure(std::string("LightOnSurface.") + lawNames[lawIndex] + ".h=" +
-                Short(height) + "." +
-                ToString(mode) + ".unclamped_peak",
+            Figure(std::string("LightOnSurface.") + lawNames[lawIndex] + ".h=" + Short(height) +
+                "." + ToString(mode) + ".unclamped_peak",
               peak);
             if (mode == ShadingMode::Gouraud && height == 0.0)
               CHECK(peak > 0.5 * bound); // the vertex on the light takes the floor's factor
@@ -244,7 +243,8 @@ void Degenerate()
       TriangleMesh mesh = base;
       mesh.Points.insert(mesh.Points.end(), extra.Points.begin(), extra.Points.end());
       if (first)
-        mesh.Triangles.insert(mesh.Triangles.begin(), extra.Triangles.begin(), extra.Triangles.end());
+        mesh.Triangles.insert(
+          mesh.Triangles.begin(), extra.Triangles.begin(), extra.Triangles.end());
       else
         mesh.Triangles.insert(mesh.Triangles.end(), extra.Triangles.begin(), extra.Triangles.end());
       scene.Mesh = &mesh;
@@ -372,8 +372,8 @@ void Slivers()
     for (std::uint32_t k : { 0u, 2u, 4u })
     {
       const glm::vec3 p(sliver.Points[k] - scene.View.Position);
-      const float v = model.Evaluate(p, glm::normalize(sliver.Normals[k]), -glm::normalize(
-        glm::vec3(scene.View.ViewDirection)));
+      const float v = model.Evaluate(
+        p, glm::normalize(sliver.Normals[k]), -glm::normalize(glm::vec3(scene.View.ViewDirection)));
       low = std::min(low, v);
       high = std::max(high, v);
     }
@@ -392,8 +392,8 @@ void EdgeOn()
 {
   // Treads at z = 0 (x in [0,1]) and z = -1 (x in [1,2]), riser x = 1 between them.
   TriangleMesh stairs;
-  stairs.Points = { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, // upper tread
-    { 1, 0, -1 }, { 2, 0, -1 }, { 2, 1, -1 }, { 1, 1, -1 } };             // lower tread
+  stairs.Points = { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 },    // upper tread
+    { 1, 0, -1 }, { 2, 0, -1 }, { 2, 1, -1 }, { 1, 1, -1 } };              // lower tread
   stairs.Triangles = { { 0, 1, 2 }, { 0, 2, 3 }, { 1, 4, 7 }, { 1, 7, 2 }, // riser
     { 4, 5, 6 }, { 4, 6, 7 } };
   TriangleMesh treads = stairs;
@@ -422,18 +422,21 @@ void EdgeOn()
       CHECK(BadPixels(withRiser) == 0);
       CHECK(withRiser.Mask == without.Mask);
     }
-    const ReferenceComparison r = CompareWithRayCast([&] {
-      FrameBuffer f;
-      settings.Mode = ShadingMode::Flat;
-      scene.Mesh = &stairs;
-      renderer.Render(scene, settings, f);
-      return f;
-    }(), scene.View, treads, 0.5, 20.0);
+    const ReferenceComparison r = CompareWithRayCast(
+      [&]
+      {
+        FrameBuffer f;
+        settings.Mode = ShadingMode::Flat;
+        scene.Mesh = &stairs;
+        renderer.Render(scene, settings, f);
+        return f;
+      }(),
+      scene.View, treads, 0.5, 20.0);
     Figure(std::string("EdgeOn.stairs.") + (parallel ? "parallel" : "perspective") +
         ".mismatches_vs_raycast",
       double(r.Mismatches));
-    Figure(std::string("EdgeOn.stairs.") + (parallel ? "parallel" : "perspective") +
-        ".excused_on_edge",
+    Figure(
+      std::string("EdgeOn.stairs.") + (parallel ? "parallel" : "perspective") + ".excused_on_edge",
       double(r.Excused));
     CHECK(r.Mismatches == 0);
     CHECK(r.Covered > 1000);
@@ -539,8 +542,8 @@ void Translation()
         double worstDepth;
         const double worst = MaxDifference(reference, frame, maskDiffers, worstDepth);
         const std::string name = std::string("Translation.") + ToString(mode) + "." +
-          (viaMatrix ? "model_matrix" : "double_points") + ".d=" +
-          std::to_string(int(std::log10(distance)));
+          (viaMatrix ? "model_matrix" : "double_points") +
+          ".d=" + std::to_string(int(std::log10(distance)));
         Figure(name + ".max_intensity_difference", worst);
         Figure(name + ".max_relative_depth_difference", worstDepth);
         Figure(name + ".coverage_changes", double(maskDiffers));
@@ -631,8 +634,8 @@ void BeyondFloatRange()
       for (std::size_t p = 0; p < frame.Mask.size() && bad; ++p)
         if (frame.Mask[p])
         {
-          std::printf("  first covered pixel: intensity %g depth %g\n", frame.Intensity[p],
-            frame.Depth[p]);
+          std::printf(
+            "  first covered pixel: intensity %g depth %g\n", frame.Intensity[p], frame.Depth[p]);
           break;
         }
       Figure("BeyondFloatRange.s=" + Short(s) + "." + ToString(settings.Mode) + ".bad_pixels",
@@ -681,8 +684,10 @@ void NearPlane()
     renderer.Render(scene, settings, frame, &stats);
     CHECK(BadPixels(frame) == 0);
     CHECK(stats.TrianglesClipped == 2);
-    const ReferenceComparison r = CompareWithRayCast(frame, scene.View, ground, nearPlane, farPlane);
-    Figure(std::string("NearPlane.") + ToString(settings.Mode) + ".mismatches", double(r.Mismatches));
+    const ReferenceComparison r =
+      CompareWithRayCast(frame, scene.View, ground, nearPlane, farPlane);
+    Figure(
+      std::string("NearPlane.") + ToString(settings.Mode) + ".mismatches", double(r.Mismatches));
     Figure(std::string("NearPlane.") + ToString(settings.Mode) + ".worst_relative_depth",
       r.WorstRelativeDepth);
     CHECK(r.Mismatches == 0);
@@ -788,8 +793,7 @@ void BehindCamera()
       FrameBuffer frame;
       renderer.Render(scene, settings, frame);
       CHECK(BadPixels(frame) == 0);
-      const ReferenceComparison r =
-        CompareWithRayCast(frame, scene.View, reference, 0.1, 100.0);
+      const ReferenceComparison r = CompareWithRayCast(frame, scene.View, reference, 0.1, 100.0);
       if (r.Mismatches)
         Figure("BehindCamera.case" + std::to_string(index) + "." + ToString(settings.Mode) +
             ".mismatches",
@@ -835,8 +839,8 @@ void DepthRange()
     for (double offset : { 0.0, -1e-4 }) // front, back
     {
       const glm::dvec3 c = centre + offset * normal;
-      for (const auto& corner : { glm::dvec2(-1, -1), glm::dvec2(1, -1), glm::dvec2(1, 1),
-             glm::dvec2(-1, 1) })
+      for (const auto& corner :
+        { glm::dvec2(-1, -1), glm::dvec2(1, -1), glm::dvec2(1, 1), glm::dvec2(-1, 1) })
       {
         mesh.Points.push_back(c + half * (corner.x * along + corner.y * glm::dvec3(0, 1, 0)));
         mesh.Normals.push_back(offset == 0.0 ? glm::vec3(0, 0, 1) : glm::vec3(1, 0, 0));
@@ -896,9 +900,9 @@ void OpposingNormals()
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const float inf = std::numeric_limits<float>::infinity();
   const std::vector<std::vector<glm::vec3>> normalSets = {
-    { { 0, 0, 1 }, { 0, 0, 1 }, { 0, 0, -1 }, { 0, 0, 1 } },  // opposite across the diagonal
-    { { 0, 0, 1 }, { 0, 0, -1 }, { 0, 0, 1 }, { 0, 0, -1 } }, // alternating
-    { { 0, 0, 0 }, { 0, 0, 0 }, { 0, 0, 0 }, { 0, 0, 0 } },   // zero length
+    { { 0, 0, 1 }, { 0, 0, 1 }, { 0, 0, -1 }, { 0, 0, 1 } },   // opposite across the diagonal
+    { { 0, 0, 1 }, { 0, 0, -1 }, { 0, 0, 1 }, { 0, 0, -1 } },  // alternating
+    { { 0, 0, 0 }, { 0, 0, 0 }, { 0, 0, 0 }, { 0, 0, 0 } },    // zero length
     { { nan, 0, 1 }, { 0, inf, 1 }, { 0, 0, 1 }, { 0, 0, 1 } } // non-finite (the core's view)
   };
   int index = 0;
@@ -1002,8 +1006,8 @@ void NonManifold()
     CHECK(depthDiffers == 0);
     if (settings.Mode == ShadingMode::Flat)
       CHECK(flatDiffers == 0);
-    Figure(std::string("NonManifold.") + ToString(settings.Mode) + ".covered",
-      double(Covered(all)));
+    Figure(
+      std::string("NonManifold.") + ToString(settings.Mode) + ".covered", double(Covered(all)));
   }
 }
 
@@ -1245,8 +1249,8 @@ void LongSpans()
         }
         longest = std::max(longest, span);
       }
-      const std::string name = std::string("LongSpans.") +
-        (perspective ? "perspective." : "parallel.") + ToString(mode);
+      const std::string name =
+        std::string("LongSpans.") + (perspective ? "perspective." : "parallel.") + ToString(mode);
       Figure(name + ".longest_span", longest);
       Figure(name + ".max_intensity_error", worstIntensity);
       Figure(name + ".max_relative_depth_error", worstDepth);
@@ -1266,8 +1270,8 @@ int main(int argc, char** argv)
   const std::map<std::string, std::function<void()>> cases = { { "Shininess", Shininess },
     { "LightOnSurface", LightOnSurface }, { "Degenerate", Degenerate }, { "Slivers", Slivers },
     { "EdgeOn", EdgeOn }, { "Translation", Translation }, { "Scale", Scale },
-    { "BeyondFloatRange", BeyondFloatRange },
-    { "NearPlane", NearPlane }, { "CameraInside", CameraInside }, { "BehindCamera", BehindCamera },
+    { "BeyondFloatRange", BeyondFloatRange }, { "NearPlane", NearPlane },
+    { "CameraInside", CameraInside }, { "BehindCamera", BehindCamera },
     { "DepthRange", DepthRange }, { "OpposingNormals", OpposingNormals },
     { "NonManifold", NonManifold }, { "Winding", Winding }, { "ManyTriangles", ManyTriangles },
     { "HugeTriangle", HugeTriangle }, { "LongSpans", LongSpans } };
