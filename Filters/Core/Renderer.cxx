@@ -575,8 +575,8 @@ inline glm::vec2 ScreenWeights(float b1, float b2, float)
   return { b1, b2 };
 }
 
-void ScanClippedPiece(
-  const RasterTriangle& rt, std::uint32_t id, int rowBegin, int rowEnd, const RasterTarget& target)
+void ScanClippedPiece(const RasterTriangle& rt, std::uint32_t entry, int rowBegin, int rowEnd,
+  const RasterTarget& target)
 {
   const double area2 = SignedArea2(rt.Window);
   if (!(area2 != 0.0) || !std::isfinite(area2))
@@ -608,7 +608,7 @@ void ScanClippedPiece(
     [&](int row, int columnBegin, int columnEnd)
     {
       ScanSpan(
-        target, row, columnBegin, columnEnd, planes, id | Renderer::kClippedBit, inputWeights);
+        target, row, columnBegin, columnEnd, planes, entry | Renderer::kClippedBit, inputWeights);
     });
 }
 
@@ -625,7 +625,7 @@ struct TriangleBatch
   static constexpr int kSize = 64;
   double X0[kSize], Y0[kSize], X1[kSize], Y1[kSize], X2[kSize], Y2[kSize];
   float Key0[kSize], Key1[kSize], Key2[kSize];
-  std::uint32_t Id[kSize];
+  std::uint32_t Entry[kSize]; // the triangle's position in the band's list
   double BottomX[kSize], BottomY[kSize], MiddleX[kSize], MiddleY[kSize], TopX[kSize], TopY[kSize];
   double LongSlope[kSize], LowerSlope[kSize], UpperSlope[kSize];
   double B1x[kSize], B1y[kSize], B2x[kSize], B2y[kSize];
@@ -679,7 +679,7 @@ void SetUpTriangleBatch(TriangleBatch& b, int rowBegin, int rowEnd)
     b.Key20[k] = b.Key2[k] - b.Key0[k];
     // Zero area or not finite: no pixel centre to cover (std::isfinite, as a comparison).
     b.Live[k] = area2 != 0.0 && std::abs(area2) <= std::numeric_limits<double>::max();
-    b.Stored[k] = area2 < 0.0 ? (b.Id[k] | Renderer::kBackFacingBit) : b.Id[k];
+    b.Stored[k] = area2 < 0.0 ? (b.Entry[k] | Renderer::kBackFacingBit) : b.Entry[k];
   }
 }
 
@@ -739,12 +739,18 @@ namespace
 // skipped triangle would have changed no pixel: images are the same bit for bit.
 constexpr int kTileSize = 8;
 
+// Tiles per tile row: the layout FarthestPerTile writes and HiddenBackFace reads.
+int TileColumns(int width)
+{
+  return (width + kTileSize - 1) / kTileSize;
+}
+
 // The smallest key of each tile of the band (-inf where a pixel is background), tiles in rows
-// of tileColumns; only columns some row of the band touched are read, the rest are -inf.
+// of TileColumns(width); only columns some row of the band touched are read, the rest are -inf.
 void FarthestPerTile(const float* keys, int width, int rowBegin, int rowEnd, const int* rowFirst,
   const int* rowLast, std::vector<float>& columnMin, std::vector<float>& tiles)
 {
-  const int tileColumns = (width + kTileSize - 1) / kTileSize;
+  const int tileColumns = TileColumns(width);
   const int tileRows = (rowEnd - rowBegin + kTileSize - 1) / kTileSize;
   tiles.assign(std::size_t(tileColumns) * tileRows, -std::numeric_limits<float>::infinity());
   columnMin.resize(std::size_t(width));
@@ -827,7 +833,7 @@ bool HiddenBackFace(const glm::dvec2 (&window)[3], const float (&key)[3], int wi
   const int rowHigh = std::min(rowEnd - 1, static_cast<int>(std::floor(high.y)) + 1);
   const int columnLow = std::max(0, static_cast<int>(std::floor(low.x)) - 1);
   const int columnHigh = std::min(width - 1, static_cast<int>(std::floor(high.x)) + 1);
-  const int tileColumns = (width + kTileSize - 1) / kTileSize;
+  const int tileColumns = TileColumns(width);
   for (int tileRow = (rowLow - rowBegin) / kTileSize; tileRow <= (rowHigh - rowBegin) / kTileSize;
        ++tileRow)
   {
@@ -982,7 +988,7 @@ std::size_t Renderer::RasterizeBand(const Frame& f, Scratch& scratch, int band)
     batch.Key0[k] = v0.Key;
     batch.Key1[k] = v1.Key;
     batch.Key2[k] = v2.Key;
-    batch.Id[k] = entry;
+    batch.Entry[k] = entry;
     if (batch.Count == TriangleBatch::kSize)
     {
       flush();

@@ -6,11 +6,14 @@
 //  1. setup     per vertex: clip and window coordinates (double), nearness key, eye-relative
 //               position, world normal (Gouraud, Phong), in one record for scan conversion and
 //               one for shading set-up; Gouraud lights each shared vertex once, in batches.
-//  2. binning   triangles sorted into horizontal bands of rows by their y-range, in input order.
+//  2. binning   triangles sorted into horizontal bands of rows by their y-range, in input order,
+//               unclipped back faces into bins of their own.
 //  3. raster    per band: triangles set up 64 at a time (the set-up chains overlap), then each
 //               one's edges walked scanline by scanline; along each span the nearness key and
 //               the two barycentric weights are interpolated (span start + k * step) and the
-//               z-test keeps the nearer (ties keep the first cell drawn).
+//               z-test keeps the nearer (ties keep the cell earlier in the input, whatever the
+//               drawing order). Front faces first; then each back face not provably hidden by
+//               what they drew.
 //  4. shading   per band: each covered pixel is shaded once, from the triangle that won it and
 //               its interpolated weights; Phong lights a row's pixels together in vectorised
 //               loops.
@@ -132,7 +135,8 @@ public:
   /// Marks a visibility-buffer entry of an unclipped triangle wound clockwise in the image.
   static constexpr std::uint32_t kBackFacingBit = 0x40000000u;
   static constexpr std::uint32_t kIdBits = kBackFacingBit - 1;
-  /// Triangles per mesh: ids must leave the two flag bits free.
+  /// Triangles per mesh: a visibility-buffer entry (the triangle's position in its band's list)
+  /// must leave the two flag bits free.
   static constexpr std::size_t kMaxTriangles = kIdBits;
 
 private:
@@ -178,7 +182,8 @@ private:
   std::vector<glm::vec3> FallbackNormals; // when the mesh has none
 
   // Visibility buffer: each pixel's nearness key (1/w, or -depth under parallel projection;
-  // -inf on background), the triangle that won it and its interpolation weights.
+  // -inf on background), the winning triangle's position in its band's list (BandTriangles) with
+  // the flag bits, and its interpolation weights.
   std::vector<float> PixelKey;
   std::vector<std::uint32_t> PixelTriangle;
   std::vector<glm::vec2> PixelWeights;
