@@ -815,30 +815,51 @@ bool HiddenBackFace(const glm::dvec2 (&window)[3], const float (&key)[3], int wi
   const double side = std::max(high.x - low.x, high.y - low.y);
   const double area2 = SignedArea2(window);
   constexpr double kFar = 16384.0;
-  const bool wellShaped = side >= 1.0 / 16.0 && std::abs(area2) >= 1e-6 * side * side &&
-    low.x >= -kFar && low.y >= -kFar && high.x <= kFar && high.y <= kFar;
-  if (!wellShaped) // also false for NaN
-  {
-    return false;
-  }
   const float largest = std::max({ std::abs(key[0]), std::abs(key[1]), std::abs(key[2]) });
-  if (!(largest >= std::numeric_limits<float>::min())) // also false for NaN
+  // Non-short-circuit &: one well-predicted branch instead of seven (every one false for NaN).
+  const bool drawable = (side >= 1.0 / 16.0) & (std::abs(area2) >= 1e-6 * side * side) &
+    (low.x >= -kFar) & (low.y >= -kFar) & (high.x <= kFar) & (high.y <= kFar) &
+    (largest >= std::numeric_limits<float>::min());
+  if (!drawable)
   {
     return false;
   }
   const float nearest = std::max({ key[0], key[1], key[2] }) +
     1e-5f * (std::abs(key[0]) + std::abs(key[1]) + std::abs(key[2])) +
     1e-2f * (std::abs(key[1] - key[0]) + std::abs(key[2] - key[0]));
-  const int rowLow = std::max(rowBegin, static_cast<int>(std::floor(low.y)) - 1);
-  const int rowHigh = std::min(rowEnd - 1, static_cast<int>(std::floor(high.y)) + 1);
-  const int columnLow = std::max(0, static_cast<int>(std::floor(low.x)) - 1);
-  const int columnHigh = std::min(width - 1, static_cast<int>(std::floor(high.x)) + 1);
+  // floor as truncation and a correction: exact within +-16384, and without SSE4.1 (the
+  // portable build) std::floor is a long sequence, four of them the test's largest cost.
+  auto floorOf = [](double x)
+  {
+    const int truncated = static_cast<int>(x);
+    return truncated - (static_cast<double>(truncated) > x ? 1 : 0);
+  };
+  const int rowLow = std::max(rowBegin, floorOf(low.y) - 1);
+  const int rowHigh = std::min(rowEnd - 1, floorOf(high.y) + 1);
+  const int columnLow = std::max(0, floorOf(low.x) - 1);
+  const int columnHigh = std::min(width - 1, floorOf(high.x) + 1);
+  if (rowHigh < rowLow || columnHigh < columnLow)
+  {
+    return true; // the widened box misses the band or the image: nothing to cover
+  }
   const int tileColumns = TileColumns(width);
-  for (int tileRow = (rowLow - rowBegin) / kTileSize; tileRow <= (rowHigh - rowBegin) / kTileSize;
-       ++tileRow)
+  const int tileRowLow = (rowLow - rowBegin) / kTileSize;
+  const int tileRowHigh = (rowHigh - rowBegin) / kTileSize;
+  const int tileLow = columnLow / kTileSize;
+  const int tileHigh = columnHigh / kTileSize;
+  // A fine mesh's triangle touches at most 2x2 tiles: four comparisons without a loop, whose
+  // trip counts would be mispredicted triangle after triangle (repeated tiles compare twice).
+  if (tileRowHigh - tileRowLow <= 1 && tileHigh - tileLow <= 1)
+  {
+    const float* lower = tiles.data() + std::size_t(tileRowLow) * tileColumns;
+    const float* upper = tiles.data() + std::size_t(tileRowHigh) * tileColumns;
+    return (nearest < lower[tileLow]) & (nearest < lower[tileHigh]) & (nearest < upper[tileLow]) &
+      (nearest < upper[tileHigh]); // NaN: not hidden
+  }
+  for (int tileRow = tileRowLow; tileRow <= tileRowHigh; ++tileRow)
   {
     const float* row = tiles.data() + std::size_t(tileRow) * tileColumns;
-    for (int tile = columnLow / kTileSize; tile <= columnHigh / kTileSize; ++tile)
+    for (int tile = tileLow; tile <= tileHigh; ++tile)
     {
       if (!(nearest < row[tile])) // NaN: not hidden
       {
@@ -846,7 +867,7 @@ bool HiddenBackFace(const glm::dvec2 (&window)[3], const float (&key)[3], int wi
       }
     }
   }
-  return true; // also when the widened box misses the band: nothing to cover
+  return true;
 }
 
 // What shading a pixel of one triangle needs, set up once per triangle and band: one entry per
