@@ -255,27 +255,26 @@ bool Renderer::Render(
   this->BinTriangles(f, local);
   progress(0.3);
   const Clock::time_point binned = Clock::now();
+  // Each band is scan-converted and shaded by one task: shading needs only its own band's
+  // visibility buffer, so one parallel pass does both (VTK 9.2's STDThread backend starts its
+  // threads anew for every For) and a thread goes on to its next band without waiting for the
+  // others. The split between the two is each band's own time, summed.
   std::vector<std::size_t> skippedPerBand(f.Bands, 0);
-  this->For(std::size_t(f.Bands),
-    [&](std::size_t begin, std::size_t end)
-    {
-      std::unique_ptr<Scratch> scratch = this->AcquireScratch();
-      for (std::size_t band = begin; band < end; ++band)
-      {
-        skippedPerBand[band] = this->RasterizeBand(f, *scratch, int(band));
-      }
-      this->ReleaseScratch(std::move(scratch));
-    });
-  progress(0.7);
-  const Clock::time_point rasterized = Clock::now();
   std::vector<std::size_t> shadedPerBand(f.Bands, 0);
+  std::vector<double> rasterMsPerBand(f.Bands, 0.0);
+  std::vector<double> shadingMsPerBand(f.Bands, 0.0);
   this->For(std::size_t(f.Bands),
     [&](std::size_t begin, std::size_t end)
     {
       std::unique_ptr<Scratch> scratch = this->AcquireScratch();
       for (std::size_t band = begin; band < end; ++band)
       {
+        const Clock::time_point bandStart = Clock::now();
+        skippedPerBand[band] = this->RasterizeBand(f, *scratch, int(band));
+        const Clock::time_point bandRasterized = Clock::now();
         shadedPerBand[band] = this->ShadeBand(f, *scratch, int(band));
+        rasterMsPerBand[band] = Milliseconds(bandStart, bandRasterized);
+        shadingMsPerBand[band] = Milliseconds(bandRasterized, Clock::now());
       }
       this->ReleaseScratch(std::move(scratch));
     });
@@ -296,8 +295,17 @@ bool Renderer::Render(
     local.Threads = this->Threads;
     local.SetupMs = Milliseconds(start, setUp);
     local.BinningMs = Milliseconds(setUp, binned);
-    local.RasterMs = Milliseconds(binned, rasterized);
-    local.ShadingMs = Milliseconds(rasterized, shaded);
+    // The pass's wall time, split as the bands' own times split.
+    double rasterMs = 0.0, shadingMs = 0.0;
+    for (std::size_t band = 0; band < std::size_t(f.Bands); ++band)
+    {
+      rasterMs += rasterMsPerBand[band];
+      shadingMs += shadingMsPerBand[band];
+    }
+    const double passMs = Milliseconds(binned, shaded);
+    const double rasterShare = rasterMs + shadingMs > 0.0 ? rasterMs / (rasterMs + shadingMs) : 0.5;
+    local.RasterMs = passMs * rasterShare;
+    local.ShadingMs = passMs - local.RasterMs;
     local.TotalMs = Milliseconds(start, shaded);
     local.Terms = f.Model.Terms();
     local.Kernel = KernelName(f);

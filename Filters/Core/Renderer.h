@@ -102,6 +102,8 @@ struct RenderStats
   int Threads = 1;
   double SetupMs = 0.0;
   double BinningMs = 0.0;
+  // Scan conversion and shading run as one parallel pass; its wall time is split as the
+  // bands' own times for the two split.
   double RasterMs = 0.0;
   double ShadingMs = 0.0;
   double TotalMs = 0.0;
