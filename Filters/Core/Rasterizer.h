@@ -17,6 +17,10 @@
 #include <cmath>
 #include <cstdint>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace scanshade
 {
 
@@ -34,6 +38,22 @@ inline int FirstCentreAtOrAfter(double coordinate, int lowest, int highest)
   const int truncated = static_cast<int>(v);
   return truncated + (static_cast<double>(truncated) < v ? 1 : 0);
 }
+
+#if defined(__SSE2__)
+/// FirstCentreAtOrAfter of both lanes, clamped to [0, highest] lane by lane: the same max,
+/// select, truncation and comparison per lane, so the same integers, stored to out[0], out[1].
+inline void FirstCentresAtOrAfter(__m128d coordinate, __m128d highest, int out[2])
+{
+  // max(0, c - 0.5) and (low < highest ? low : highest), NaN giving 0 as in the scalar form.
+  const __m128d low = _mm_max_pd(_mm_sub_pd(coordinate, _mm_set1_pd(0.5)), _mm_setzero_pd());
+  const __m128d v = _mm_min_pd(low, highest);
+  const __m128i truncated = _mm_cvttpd_epi32(v);
+  const __m128d below = _mm_cmplt_pd(_mm_cvtepi32_pd(truncated), v);
+  // The comparison's 64-bit lanes of all ones (-1) packed to the two low 32-bit lanes.
+  const __m128i minusOne = _mm_shuffle_epi32(_mm_castpd_si128(below), _MM_SHUFFLE(2, 0, 2, 0));
+  _mm_storel_epi64(reinterpret_cast<__m128i*>(out), _mm_sub_epi32(truncated, minusOne));
+}
+#endif
 
 /// Twice the signed area of a window-space triangle: positive when counter-clockwise (front
 /// facing in VTK's and OpenGL's convention, y up).

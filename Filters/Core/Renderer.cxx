@@ -452,6 +452,25 @@ void Renderer::BinTriangles(const Frame& f, RenderStats& stats)
           {
             continue;
           }
+#if defined(__SSE2__)
+          // x and y in the two lanes of one register: the same min, max, truncation and
+          // comparison as glm::min, glm::max and FirstCentreAtOrAfter, lane by lane, so the
+          // same integers in half the instructions (binning is bound by their count).
+          __m128d lowPair = _mm_loadu_pd(&window[0].x);
+          __m128d highPair = lowPair;
+          for (int k = 1; k < corners; ++k)
+          {
+            const __m128d corner = _mm_loadu_pd(&window[k].x);
+            lowPair = _mm_min_pd(corner, lowPair);   // (corner < low) ? corner : low
+            highPair = _mm_max_pd(corner, highPair); // (high < corner) ? corner : high
+          }
+          const __m128d size = _mm_set_pd(double(height), double(width));
+          int begins[2], ends[2];
+          FirstCentresAtOrAfter(lowPair, size, begins);
+          FirstCentresAtOrAfter(highPair, size, ends);
+          const int columnBegin = begins[0], rowBegin = begins[1];
+          const int columnEnd = ends[0], rowEnd = ends[1];
+#else
           glm::dvec2 low = window[0];
           glm::dvec2 high = window[0];
           for (int k = 1; k < corners; ++k)
@@ -459,6 +478,11 @@ void Renderer::BinTriangles(const Frame& f, RenderStats& stats)
             low = glm::min(low, window[k]);
             high = glm::max(high, window[k]);
           }
+          const int rowBegin = FirstCentreAtOrAfter(low.y, 0, height);
+          const int rowEnd = FirstCentreAtOrAfter(high.y, 0, height);
+          const int columnBegin = FirstCentreAtOrAfter(low.x, 0, width);
+          const int columnEnd = FirstCentreAtOrAfter(high.x, 0, width);
+#endif
           if (cull)
           {
             double area2 = 0.0; // shoelace: positive when counter-clockwise (front facing)
@@ -473,10 +497,6 @@ void Renderer::BinTriangles(const Frame& f, RenderStats& stats)
             }
           }
           // Bounding box in pixel centres: a triangle that holds no centre is dropped here.
-          const int rowBegin = FirstCentreAtOrAfter(low.y, 0, height);
-          const int rowEnd = FirstCentreAtOrAfter(high.y, 0, height);
-          const int columnBegin = FirstCentreAtOrAfter(low.x, 0, width);
-          const int columnEnd = FirstCentreAtOrAfter(high.x, 0, width);
           if (rowBegin >= rowEnd || columnBegin >= columnEnd)
           {
             continue;

@@ -1,6 +1,7 @@
 // The fill rule: a screen-filling random triangulation covers every pixel centre exactly once
 // (no crack, no pixel written twice), ties at pixel centres included; a closed mesh covers each
-// pixel inside its silhouette exactly once from the front and once from the back.
+// pixel inside its silhouette exactly once from the front and once from the back; the two-lane
+// FirstCentresAtOrAfter gives the scalar one's integers.
 #include "CoreTest.h"
 #include "Rasterizer.h"
 
@@ -191,5 +192,35 @@ int main()
       written += coverage.Front[p] + coverage.Back[p];
     CHECK(written == 0);
   }
+#if defined(__SSE2__)
+  // 6. The two-lane FirstCentresAtOrAfter (binning, spans) gives FirstCentreAtOrAfter's integers
+  // for ties at centres, their neighbouring doubles, signed zeros, NaN, infinities and huge or
+  // clamped values, in either lane.
+  {
+    std::vector<double> values = { 0.0, -0.0, 0.5, -0.5, 1.5, 1919.5, 1920.5, 1e300, -1e300,
+      INFINITY, -INFINITY, NAN, 3e9, -3e9, 2147483647.5, 1080.0, 1080.5, 1081.0 };
+    std::uniform_real_distribution<double> span(-50.0, 2000.0);
+    for (int k = 0; k < 2000; ++k)
+    {
+      values.push_back(span(random));
+      values.push_back(std::floor(span(random)) + 0.5);
+    }
+    for (std::size_t count = values.size(), k = 0; k < count; ++k)
+    {
+      values.push_back(std::nextafter(values[k], INFINITY));
+      values.push_back(std::nextafter(values[k], -INFINITY));
+    }
+    int mismatches = 0;
+    for (std::size_t k = 0; k < values.size(); ++k)
+    {
+      const double x = values[k], y = values[(k * 7919) % values.size()];
+      int paired[2];
+      FirstCentresAtOrAfter(_mm_set_pd(y, x), _mm_set_pd(1080.0, 1920.0), paired);
+      mismatches += paired[0] != FirstCentreAtOrAfter(x, 0, 1920);
+      mismatches += paired[1] != FirstCentreAtOrAfter(y, 0, 1080);
+    }
+    CHECK(mismatches == 0);
+  }
+#endif
   return coretest::Finish();
 }
