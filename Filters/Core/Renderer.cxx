@@ -727,13 +727,30 @@ void ScanTriangleBatch(const TriangleBatch& b, const RasterTarget& target)
     auto walk = [&](double shortX, double shortY, double shortSlope, int first, int last)
                   SCANSHADE_INLINE_LAMBDA
     {
+#if defined(__SSE2__)
+      // Both edges in one register, the span's start in lane 0: per lane the same operations
+      // as the scalar form below, so the same columns in half the instructions.
+      const __m128d originX = left ? _mm_set_pd(bottomX, shortX) : _mm_set_pd(shortX, bottomX);
+      const __m128d originY = left ? _mm_set_pd(bottomY, shortY) : _mm_set_pd(shortY, bottomY);
+      const __m128d slope =
+        left ? _mm_set_pd(longSlope, shortSlope) : _mm_set_pd(shortSlope, longSlope);
+      const __m128d widthPair = _mm_set1_pd(double(target.Width));
+#endif
       for (int row = first; row < last; ++row)
       {
         const double y = row + 0.5;
+#if defined(__SSE2__)
+        const __m128d x =
+          _mm_add_pd(originX, _mm_mul_pd(_mm_sub_pd(_mm_set1_pd(y), originY), slope));
+        int columns[2];
+        FirstCentresAtOrAfter(x, widthPair, columns);
+        const int columnBegin = columns[0], columnEnd = columns[1];
+#else
         const double xShort = shortX + (y - shortY) * shortSlope;
         const double xLong = bottomX + (y - bottomY) * longSlope;
         const int columnBegin = FirstCentreAtOrAfter(left ? xShort : xLong, 0, target.Width);
         const int columnEnd = FirstCentreAtOrAfter(left ? xLong : xShort, 0, target.Width);
+#endif
         if (columnBegin < columnEnd)
         {
           // The planes are read only for a row that has a span: most triangles have none.
