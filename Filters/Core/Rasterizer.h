@@ -53,6 +53,16 @@ inline void FirstCentresAtOrAfter(__m128d coordinate, __m128d highest, int out[2
   const __m128i minusOne = _mm_shuffle_epi32(_mm_castpd_si128(below), _MM_SHUFFLE(2, 0, 2, 0));
   _mm_storel_epi64(reinterpret_cast<__m128i*>(out), _mm_sub_epi32(truncated, minusOne));
 }
+
+/// floor of both lanes, which must lie within int range: truncation, less one where it rounded
+/// up (std::floor is a long sequence without SSE4.1).
+inline void FloorsOf(__m128d x, int out[2])
+{
+  const __m128i truncated = _mm_cvttpd_epi32(x);
+  const __m128d above = _mm_cmpgt_pd(_mm_cvtepi32_pd(truncated), x);
+  const __m128i minusOne = _mm_shuffle_epi32(_mm_castpd_si128(above), _MM_SHUFFLE(2, 0, 2, 0));
+  _mm_storel_epi64(reinterpret_cast<__m128i*>(out), _mm_add_epi32(truncated, minusOne));
+}
 #endif
 
 /// Twice the signed area of a window-space triangle: positive when counter-clockwise (front

@@ -855,8 +855,20 @@ void FarthestPerTile(const float* keys, int width, int rowBegin, int rowEnd, con
 bool HiddenBackFace(const glm::dvec2 (&window)[3], const float (&key)[3], int width, int rowBegin,
   int rowEnd, const std::vector<float>& tiles)
 {
+#if defined(__SSE2__)
+  // x and y in the lanes of one register, as in binning: glm::min and glm::max lane by lane.
+  const __m128d corner0 = _mm_loadu_pd(&window[0].x);
+  const __m128d corner1 = _mm_loadu_pd(&window[1].x);
+  const __m128d corner2 = _mm_loadu_pd(&window[2].x);
+  const __m128d lowPair = _mm_min_pd(corner2, _mm_min_pd(corner1, corner0));
+  const __m128d highPair = _mm_max_pd(corner2, _mm_max_pd(corner1, corner0));
+  glm::dvec2 low, high;
+  _mm_storeu_pd(&low.x, lowPair);
+  _mm_storeu_pd(&high.x, highPair);
+#else
   const glm::dvec2 low = glm::min(glm::min(window[0], window[1]), window[2]);
   const glm::dvec2 high = glm::max(glm::max(window[0], window[1]), window[2]);
+#endif
   const double side = std::max(high.x - low.x, high.y - low.y);
   const double area2 = SignedArea2(window);
   constexpr double kFar = 16384.0;
@@ -874,15 +886,23 @@ bool HiddenBackFace(const glm::dvec2 (&window)[3], const float (&key)[3], int wi
     1e-2f * (std::abs(key[1] - key[0]) + std::abs(key[2] - key[0]));
   // floor as truncation and a correction: exact within +-16384, and without SSE4.1 (the
   // portable build) std::floor is a long sequence, four of them the test's largest cost.
+#if defined(__SSE2__)
+  int lowFloor[2], highFloor[2];
+  FloorsOf(lowPair, lowFloor);
+  FloorsOf(highPair, highFloor);
+#else
   auto floorOf = [](double x)
   {
     const int truncated = static_cast<int>(x);
     return truncated - (static_cast<double>(truncated) > x ? 1 : 0);
   };
-  const int rowLow = std::max(rowBegin, floorOf(low.y) - 1);
-  const int rowHigh = std::min(rowEnd - 1, floorOf(high.y) + 1);
-  const int columnLow = std::max(0, floorOf(low.x) - 1);
-  const int columnHigh = std::min(width - 1, floorOf(high.x) + 1);
+  const int lowFloor[2] = { floorOf(low.x), floorOf(low.y) };
+  const int highFloor[2] = { floorOf(high.x), floorOf(high.y) };
+#endif
+  const int rowLow = std::max(rowBegin, lowFloor[1] - 1);
+  const int rowHigh = std::min(rowEnd - 1, highFloor[1] + 1);
+  const int columnLow = std::max(0, lowFloor[0] - 1);
+  const int columnHigh = std::min(width - 1, highFloor[0] + 1);
   if (rowHigh < rowLow || columnHigh < columnLow)
   {
     return true; // the widened box misses the band or the image: nothing to cover

@@ -1,7 +1,7 @@
 // The fill rule: a screen-filling random triangulation covers every pixel centre exactly once
 // (no crack, no pixel written twice), ties at pixel centres included; a closed mesh covers each
 // pixel inside its silhouette exactly once from the front and once from the back; the two-lane
-// FirstCentresAtOrAfter gives the scalar one's integers.
+// FirstCentresAtOrAfter gives the scalar one's integers and FloorsOf std::floor's.
 #include "CoreTest.h"
 #include "Rasterizer.h"
 
@@ -220,6 +220,20 @@ int main()
       mismatches += paired[1] != FirstCentreAtOrAfter(y, 0, 1080);
     }
     CHECK(mismatches == 0);
+    // FloorsOf (the hidden back-face test) is std::floor within int range, lane by lane.
+    int floorMismatches = 0;
+    for (std::size_t k = 0; k < values.size(); ++k)
+    {
+      const double x = values[k], y = -values[(k * 7919) % values.size()];
+      if (!(std::abs(x) < 1e9 && std::abs(y) < 1e9))
+      {
+        continue;
+      }
+      int floors[2];
+      FloorsOf(_mm_set_pd(y, x), floors);
+      floorMismatches += floors[0] != int(std::floor(x)) || floors[1] != int(std::floor(y));
+    }
+    CHECK(floorMismatches == 0);
   }
 #endif
   return coretest::Finish();
