@@ -40,18 +40,25 @@ inline int FirstCentreAtOrAfter(double coordinate, int lowest, int highest)
 }
 
 #if defined(__SSE2__)
-/// FirstCentreAtOrAfter of both lanes, clamped to [0, highest] lane by lane: the same max,
+/// FirstCentreAtOrAfter of both lanes, clamped to [lowest, highest] lane by lane: the same max,
 /// select, truncation and comparison per lane, so the same integers, stored to out[0], out[1].
-inline void FirstCentresAtOrAfter(__m128d coordinate, __m128d highest, int out[2])
+inline void FirstCentresAtOrAfter(__m128d coordinate, __m128d lowest, __m128d highest, int out[2])
 {
-  // max(0, c - 0.5) and (low < highest ? low : highest), NaN giving 0 as in the scalar form.
-  const __m128d low = _mm_max_pd(_mm_sub_pd(coordinate, _mm_set1_pd(0.5)), _mm_setzero_pd());
+  // max(lowest, c - 0.5) and (low < highest ? low : highest), NaN giving lowest as in the scalar
+  // form: std::max(a, b) is (a < b) ? b : a, and _mm_max_pd(b, a) is (b > a) ? b : a.
+  const __m128d low = _mm_max_pd(_mm_sub_pd(coordinate, _mm_set1_pd(0.5)), lowest);
   const __m128d v = _mm_min_pd(low, highest);
   const __m128i truncated = _mm_cvttpd_epi32(v);
   const __m128d below = _mm_cmplt_pd(_mm_cvtepi32_pd(truncated), v);
   // The comparison's 64-bit lanes of all ones (-1) packed to the two low 32-bit lanes.
   const __m128i minusOne = _mm_shuffle_epi32(_mm_castpd_si128(below), _MM_SHUFFLE(2, 0, 2, 0));
   _mm_storel_epi64(reinterpret_cast<__m128i*>(out), _mm_sub_epi32(truncated, minusOne));
+}
+
+/// The same, clamped to [0, highest].
+inline void FirstCentresAtOrAfter(__m128d coordinate, __m128d highest, int out[2])
+{
+  FirstCentresAtOrAfter(coordinate, _mm_setzero_pd(), highest, out);
 }
 
 /// floor of both lanes, which must lie within int range: truncation, less one where it rounded

@@ -664,9 +664,83 @@ struct TriangleBatch
   int Count = 0;
 };
 
+#if defined(__SSE2__)
+// SetUpTriangleBatch's loop body for triangles k and k + 1, one per lane: every operation is
+// the scalar one lane by lane (selects are and/andnot/or, negation flips the sign bit), so the
+// values are bit for bit those of the scalar body. GCC does not vectorise the scalar loop (its
+// int and bool results), and two lanes halve its instruction count, divisions included.
+SCANSHADE_ALWAYS_INLINE void SetUpTrianglePair(
+  TriangleBatch& b, int k, __m128d rowLow, __m128d rowHigh)
+{
+  auto select = [](__m128d mask, __m128d yes, __m128d no)
+  { return _mm_or_pd(_mm_and_pd(mask, yes), _mm_andnot_pd(mask, no)); };
+  const __m128d sign = _mm_set1_pd(-0.0);
+  const __m128d x0 = _mm_loadu_pd(&b.X0[k]), y0 = _mm_loadu_pd(&b.Y0[k]);
+  const __m128d x1 = _mm_loadu_pd(&b.X1[k]), y1 = _mm_loadu_pd(&b.Y1[k]);
+  const __m128d x2 = _mm_loadu_pd(&b.X2[k]), y2 = _mm_loadu_pd(&b.Y2[k]);
+  const __m128d area2 = _mm_sub_pd(_mm_mul_pd(_mm_sub_pd(x1, x0), _mm_sub_pd(y2, y0)),
+    _mm_mul_pd(_mm_sub_pd(x2, x0), _mm_sub_pd(y1, y0)));
+  const __m128d swap01 = _mm_cmplt_pd(y1, y0);
+  const __m128d ax = select(swap01, x1, x0), ay = select(swap01, y1, y0);
+  const __m128d bx = select(swap01, x0, x1), by = select(swap01, y0, y1);
+  const __m128d swap12 = _mm_cmplt_pd(y2, by);
+  const __m128d topX = select(swap12, bx, x2), topY = select(swap12, by, y2);
+  const __m128d cx = select(swap12, x2, bx), cy = select(swap12, y2, by);
+  const __m128d swapAgain = _mm_cmplt_pd(cy, ay);
+  const __m128d bottomX = select(swapAgain, cx, ax), bottomY = select(swapAgain, cy, ay);
+  const __m128d middleX = select(swapAgain, ax, cx), middleY = select(swapAgain, ay, cy);
+  _mm_storeu_pd(&b.BottomX[k], bottomX);
+  _mm_storeu_pd(&b.BottomY[k], bottomY);
+  _mm_storeu_pd(&b.MiddleX[k], middleX);
+  _mm_storeu_pd(&b.MiddleY[k], middleY);
+  _mm_storeu_pd(&b.TopX[k], topX);
+  _mm_storeu_pd(&b.TopY[k], topY);
+  FirstCentresAtOrAfter(bottomY, rowLow, rowHigh, &b.RowBottom[k]);
+  FirstCentresAtOrAfter(middleY, rowLow, rowHigh, &b.RowMiddle[k]);
+  FirstCentresAtOrAfter(topY, rowLow, rowHigh, &b.RowTop[k]);
+  const __m128d longSlope = _mm_div_pd(_mm_sub_pd(topX, bottomX), _mm_sub_pd(topY, bottomY));
+  const __m128d lowerSlope = _mm_div_pd(_mm_sub_pd(middleX, bottomX), _mm_sub_pd(middleY, bottomY));
+  const __m128d upperSlope = _mm_div_pd(_mm_sub_pd(topX, middleX), _mm_sub_pd(topY, middleY));
+  // mask ? slope : 0.0, and +0.0 is all zero bits.
+  _mm_storeu_pd(&b.LongSlope[k], _mm_and_pd(_mm_cmpgt_pd(topY, bottomY), longSlope));
+  _mm_storeu_pd(&b.LowerSlope[k], _mm_and_pd(_mm_cmpgt_pd(middleY, bottomY), lowerSlope));
+  _mm_storeu_pd(&b.UpperSlope[k], _mm_and_pd(_mm_cmpgt_pd(topY, middleY), upperSlope));
+  const __m128d side =
+    _mm_sub_pd(_mm_mul_pd(_mm_sub_pd(topX, bottomX), _mm_sub_pd(middleY, bottomY)),
+      _mm_mul_pd(_mm_sub_pd(topY, bottomY), _mm_sub_pd(middleX, bottomX)));
+  const int left = _mm_movemask_pd(_mm_cmpgt_pd(side, _mm_setzero_pd()));
+  const __m128d inverseArea2 = _mm_div_pd(_mm_set1_pd(1.0), area2);
+  _mm_storeu_pd(&b.B1x[k], _mm_mul_pd(_mm_sub_pd(y2, y0), inverseArea2));
+  _mm_storeu_pd(&b.B1y[k], _mm_mul_pd(_mm_xor_pd(_mm_sub_pd(x2, x0), sign), inverseArea2));
+  _mm_storeu_pd(&b.B2x[k], _mm_mul_pd(_mm_xor_pd(_mm_sub_pd(y1, y0), sign), inverseArea2));
+  _mm_storeu_pd(&b.B2y[k], _mm_mul_pd(_mm_sub_pd(x1, x0), inverseArea2));
+  // area2 != 0 (true for NaN) and |area2| <= max (false for NaN and infinities).
+  const int live = _mm_movemask_pd(_mm_and_pd(_mm_cmpneq_pd(area2, _mm_setzero_pd()),
+    _mm_cmple_pd(_mm_andnot_pd(sign, area2), _mm_set1_pd(std::numeric_limits<double>::max()))));
+  const int back = _mm_movemask_pd(_mm_cmplt_pd(area2, _mm_setzero_pd()));
+  for (int lane = 0; lane < 2; ++lane)
+  {
+    b.Left[k + lane] = (left >> lane) & 1;
+    b.Live[k + lane] = (live >> lane) & 1;
+    b.Stored[k + lane] =
+      (back >> lane) & 1 ? (b.Entry[k + lane] | Renderer::kBackFacingBit) : b.Entry[k + lane];
+    b.Key10[k + lane] = b.Key1[k + lane] - b.Key0[k + lane];
+    b.Key20[k + lane] = b.Key2[k + lane] - b.Key0[k + lane];
+  }
+}
+#endif
+
 void SetUpTriangleBatch(TriangleBatch& b, int rowBegin, int rowEnd)
 {
-  for (int k = 0; k < b.Count; ++k)
+  int k = 0;
+#if defined(__SSE2__)
+  const __m128d rowLow = _mm_set1_pd(double(rowBegin)), rowHigh = _mm_set1_pd(double(rowEnd));
+  for (; k + 1 < b.Count; k += 2)
+  {
+    SetUpTrianglePair(b, k, rowLow, rowHigh);
+  }
+#endif
+  for (; k < b.Count; ++k) // the scalar body: an odd last triangle, or a target without SSE2
   {
     const double x0 = b.X0[k], y0 = b.Y0[k], x1 = b.X1[k], y1 = b.Y1[k], x2 = b.X2[k], y2 = b.Y2[k];
     const double area2 = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0); // SignedArea2
