@@ -12,13 +12,6 @@
 #include <cmath>
 #include <limits>
 
-// A hint to fetch a cache line ahead of its use; nothing where the compiler has no such hint.
-#if defined(__GNUC__) || defined(__clang__)
-#define SCANSHADE_PREFETCH(address) __builtin_prefetch(address)
-#else
-#define SCANSHADE_PREFETCH(address) ((void)(address))
-#endif
-
 namespace scanshade
 {
 
@@ -1011,13 +1004,12 @@ bool HiddenBackFace(const glm::dvec2 (&window)[3], const float (&key)[3], int wi
 
 // What shading a pixel of one triangle needs, set up once per triangle and band: one entry per
 // entry of the band's triangle list, so nothing is set up twice and nothing evicts anything.
-// Only the shading mode's part is filled in; the entry is kept small (96 bytes) because a fine
+// Only the shading mode's part is filled in; the entry is kept small (84 bytes) because a fine
 // mesh sets up nearly one triangle per pixel and the array is read at random.
 struct TriangleSetup
 {
-  std::uint32_t Generation = 0; // the band shading that set this entry up; 0: none yet
-  float Q1, Q2;                 // 1/w at corners 1 and 2: perspective weights
-  float Sign;                   // -1: back-facing under two-sided lighting
+  float Q1, Q2; // 1/w at corners 1 and 2: perspective weights
+  float Sign;   // -1: back-facing under two-sided lighting
   struct PhongPart
   {
     glm::vec3 N0, N10, N20; // normals, flipped when back-facing
@@ -1053,7 +1045,6 @@ struct PixelBatch
   float *Vx = nullptr, *Vy = nullptr, *Vz = nullptr;
   float* Value = nullptr;
   glm::vec3 ParallelView{ 0.0f };
-  std::vector<std::uint32_t> Pending; // triangles of a row still to be set up
 
   void Reserve(std::size_t count)
   {
@@ -1062,7 +1053,6 @@ struct PixelBatch
       return;
     }
     this->Pixel.resize(count);
-    this->Pending.resize(count);
     this->Storage.resize(10 * count);
     float* base = this->Storage.data();
     float** fields[10] = { &this->Nx, &this->Ny, &this->Nz, &this->Px, &this->Py, &this->Pz,
@@ -1075,11 +1065,6 @@ struct PixelBatch
   }
 };
 
-// Shading set-up prefetches a row's triangle corners when the vertex records exceed this: below
-// it they mostly stay in cache and the extra pass over the row costs more than it saves (at
-// 79k triangles, 1.3 MB of records: 10% slower shading; at 1.3M, 21 MB: 10-20% faster).
-constexpr std::size_t kPrefetchAbove = std::size_t(4) << 20;
-
 } // namespace
 
 struct Renderer::Scratch
@@ -1087,11 +1072,10 @@ struct Renderer::Scratch
   TriangleBatch Triangles;
   std::vector<float> ColumnMin, TileFarthest;
   PixelBatch Batch; // shading rows, lighting Gouraud's vertices
-  // The set-ups only grow and are cleared only when the generation counter wraps: each band
-  // shading has a generation of its own, and entries of other generations are stale.
+  // The set-ups only grow; each band shading fills in the entries its pixels show.
   std::vector<TriangleSetup> SetUps;
   std::vector<BumpSetup> BumpSetUps;
-  std::uint32_t Generation = 0;
+  std::vector<std::uint8_t> Shown; // per entry of the band's list: shown, and its flag bits
 };
 
 std::size_t Renderer::RasterizeBand(const Frame& f, Scratch& scratch, int band)
@@ -1241,13 +1225,11 @@ struct Renderer::Kernels
     TriangleSetup* SetUps;          // one per entry of the list
     BumpSetup* BumpSetUps;          // one per entry when bump mapping, else null
     PixelBatch* Batch;
-    std::uint32_t Generation; // entries of other bands (or frames) are stale
     float* Intensity;
     float* Depth;
     std::uint8_t* Mask;
     float Background;
     bool Clamp;
-    bool Prefetch; // the vertex records are too large to stay in cache
   };
 
   // stored: the visibility-buffer entry, whose flag bits say whether the triangle was clipped
@@ -1437,38 +1419,40 @@ struct Renderer::Kernels
       model, model.GetLights().front(), b, count);
   }
 
-  // The triangles a row will set up, fetched ahead: set-up reads each triangle's corners at
-  // random, and on a fine mesh nearly every pixel has a triangle of its own. Asking for all of
-  // a row's lines first lets the misses overlap instead of stalling one set-up after another.
-  static void PrefetchSetUps(const Context& c, std::size_t begin, std::size_t end)
+  // Every triangle that shows in rows [rowBegin, rowEnd) set up before any pixel is shaded, in
+  // the band list's order, which is the input's: its corners are then read in the mesh's own
+  // order, mostly from lines just read, instead of at random in pixel order (on a fine mesh
+  // nearly every pixel has a triangle of its own, and shading waited on those reads). The
+  // pixels' flag bits go with each entry, as SetUp reads them.
+  static void SetUpShown(const Context& c, int rowBegin, int rowEnd, std::size_t listed,
+    std::vector<std::uint8_t>& shown)
   {
     const Renderer& r = *c.Self;
-    std::uint32_t* pending = c.Batch->Pending.data();
-    std::size_t count = 0;
-    std::uint32_t previous = kNoTriangle;
-    for (std::size_t pixel = begin; pixel < end; ++pixel)
+    const std::size_t width = std::size_t(c.F->Settings->Width);
+    shown.assign(listed, 0);
+    std::uint8_t* const marks = shown.data();
+    const float* const keys = r.PixelKey.data();
+    const std::uint32_t* const pixelTriangles = r.PixelTriangle.data();
+    for (int row = rowBegin; row < rowEnd; ++row)
     {
-      const std::uint32_t entry = r.PixelTriangle[pixel] & kIdBits;
-      if (entry != previous && r.PixelKey[pixel] != -std::numeric_limits<float>::infinity() &&
-        c.SetUps[entry].Generation != c.Generation)
+      const std::size_t rowOffset = std::size_t(row) * width;
+      const std::size_t first = std::min<std::size_t>(r.RowFirst[row], width);
+      const std::size_t last = std::max<std::size_t>(r.RowLast[row], first);
+      for (std::size_t pixel = rowOffset + first; pixel < rowOffset + last; ++pixel)
       {
-        const std::uint32_t t = c.Triangles[entry];
-        pending[count++] = t;
-        SCANSHADE_PREFETCH(&c.Mesh->Triangles[t]);
-      }
-      previous = entry;
-    }
-    const bool flat = c.F->Settings->Mode == ShadingMode::Flat;
-    for (std::size_t k = 0; k < count; ++k)
-    {
-      const glm::u32vec3& tri = c.Mesh->Triangles[pending[k]];
-      for (int corner = 0; corner < 3; ++corner)
-      {
-        SCANSHADE_PREFETCH(&r.VertexShading[tri[corner]]);
-        if (flat)
+        if (keys[pixel] != -std::numeric_limits<float>::infinity())
         {
-          SCANSHADE_PREFETCH(&c.Mesh->Points[tri[corner]]);
+          const std::uint32_t stored = pixelTriangles[pixel];
+          marks[stored & kIdBits] = static_cast<std::uint8_t>(1u | (stored >> 29));
         }
+      }
+    }
+    for (std::size_t entry = 0; entry < listed; ++entry)
+    {
+      if (marks[entry])
+      {
+        const std::uint32_t flags = std::uint32_t(marks[entry] & 6u) << 29;
+        SetUp(c, std::uint32_t(entry) | flags, c.SetUps[entry]);
       }
     }
   }
@@ -1489,8 +1473,7 @@ struct Renderer::Kernels
     const float* const keys = r.PixelKey.data();
     const std::uint32_t* const pixelTriangles = r.PixelTriangle.data();
     const glm::vec2* const pixelWeights = r.PixelWeights.data();
-    TriangleSetup* const setUps = c.SetUps;
-    const std::uint32_t generation = c.Generation;
+    const TriangleSetup* const setUps = c.SetUps;
     float* const intensityOut = c.Intensity;
     float* const depthOut = c.Depth;
     std::uint8_t* const maskOut = c.Mask;
@@ -1511,10 +1494,6 @@ struct Renderer::Kernels
       const std::size_t last = std::max<std::size_t>(r.RowLast[row], first);
       FillBackground(c, rowOffset, rowOffset + first);
       FillBackground(c, rowOffset + last, rowOffset + width);
-      if (c.Prefetch)
-      {
-        PrefetchSetUps(c, rowOffset + first, rowOffset + last);
-      }
       std::size_t gathered = 0;
       for (std::size_t pixel = rowOffset + first; pixel < rowOffset + last; ++pixel)
       {
@@ -1526,12 +1505,7 @@ struct Renderer::Kernels
         }
         const std::uint32_t stored = pixelTriangles[pixel];
         const std::uint32_t entry = stored & kIdBits;
-        TriangleSetup& s = setUps[entry];
-        if (s.Generation != generation)
-        {
-          SetUp(c, stored, s);
-          s.Generation = generation;
-        }
+        const TriangleSetup& s = setUps[entry]; // SetUpShown set up every entry a pixel shows
         // Depth straight from the key: clip w is the eye depth along the view direction
         // (vtkCamera's and glm's projections), and the key is 1/w interpolated linearly in the
         // image (or -depth under a parallel projection). Interpolating the input triangle's
@@ -1794,20 +1768,11 @@ std::size_t Renderer::ShadeBand(const Frame& f, Scratch& scratch, int band)
   {
     scratch.BumpSetUps.resize(triangles.size());
   }
-  if (++scratch.Generation == 0)
-  {
-    // Wrapped: entries set up 2^32 band shadings ago would look current.
-    for (TriangleSetup& s : scratch.SetUps)
-    {
-      s.Generation = 0;
-    }
-    scratch.Generation = 1;
-  }
   const Kernels::Context context{ this, &f, f.Input->Mesh, triangles.data(), scratch.SetUps.data(),
-    f.Bump ? scratch.BumpSetUps.data() : nullptr, &batch, scratch.Generation,
-    f.Output->IntensityData(), f.Output->DepthData(), f.Output->MaskData(), f.Settings->Background,
-    f.Settings->ClampIntensity,
-    this->VertexShading.size() * sizeof(ShadingVertex) > kPrefetchAbove };
+    f.Bump ? scratch.BumpSetUps.data() : nullptr, &batch, f.Output->IntensityData(),
+    f.Output->DepthData(), f.Output->MaskData(), f.Settings->Background,
+    f.Settings->ClampIntensity };
+  Kernels::SetUpShown(context, rowBegin, rowEnd, triangles.size(), scratch.Shown);
   const Kernels::RowShader shader = Kernels::Choose(f, f.Settings->GeneralKernel, nullptr);
   return shader(context, rowBegin, rowEnd);
 }
