@@ -315,6 +315,10 @@ void Renderer::SetUpVertices(const Frame& f)
   const bool gouraud = f.Settings->Mode == ShadingMode::Gouraud;
   this->VertexRaster.resize(count);
   this->VertexShading.resize(count);
+  if (gouraud)
+  {
+    this->VertexIntensity.resize(count);
+  }
   const int width = f.Settings->Width;
   const int height = f.Settings->Height;
   const bool identityModel = f.IdentityModel;
@@ -335,8 +339,6 @@ void Renderer::SetUpVertices(const Frame& f)
         ShadingVertex& shading = this->VertexShading[i];
         shading.EyePosition = glm::vec3(projected.EyeRelative);
         shading.Normal = glm::vec3(0.0f);
-        shading.Key = key;
-        shading.Intensity = 0.0f;
         if (f.Normals)
         {
           const glm::dvec3 normal((*f.Normals)[i]);
@@ -1241,9 +1243,11 @@ struct Renderer::Kernels
     const glm::u32vec3& tri = c.Mesh->Triangles[c.Triangles[entry]];
     const ShadingVertex* v[3] = { &c.Self->VertexShading[tri[0]], &c.Self->VertexShading[tri[1]],
       &c.Self->VertexShading[tri[2]] };
+    const RasterVertex& raster1 = c.Self->VertexRaster[tri[1]];
+    const RasterVertex& raster2 = c.Self->VertexRaster[tri[2]];
     // 1/w at corners 1 and 2 (used only under perspective, where it is the nearness key).
-    s.Q1 = v[1]->Key;
-    s.Q2 = v[2]->Key;
+    s.Q1 = raster1.Key;
+    s.Q2 = raster2.Key;
     // Two-sided lighting as VTK does it (gl_FrontFacing): a triangle wound clockwise in the
     // image faces away and is lit with its normals flipped. Decided per triangle, not per
     // pixel, so interpolated normals near a silhouette are never flipped one pixel at a time;
@@ -1300,7 +1304,8 @@ struct Renderer::Kernels
         float corner[3];
         for (int k = 0; k < 3; ++k)
         {
-          corner[k] = backFacing ? f.Shade(v[k]->EyePosition, -v[k]->Normal) : v[k]->Intensity;
+          corner[k] = backFacing ? f.Shade(v[k]->EyePosition, -v[k]->Normal)
+                                 : c.Self->VertexIntensity[tri[k]];
         }
         s.Gouraud.I0 = corner[0];
         s.Gouraud.I10 = corner[1] - corner[0];
@@ -1746,7 +1751,7 @@ void Renderer::LightVertices(const Frame& f, Scratch& scratch, std::size_t begin
     }
     for (std::size_t k = 0; k < count; ++k)
     {
-      this->VertexShading[first + k].Intensity = batch.Value[k];
+      this->VertexIntensity[first + k] = batch.Value[k];
     }
   }
 }

@@ -172,15 +172,17 @@ private:
     float Key; // nearness: 1/w, or -depth under parallel projection
     std::uint32_t Outcode;
   };
+  // 24 bytes: writing these records is most of the vertex stage's memory traffic, which bounds
+  // it on a fine mesh. Shading reads the key (1/w, for perspective weights) from RasterVertex,
+  // whose lines scan conversion of the same band has just read.
   struct ShadingVertex
   {
     glm::vec3 EyePosition; // eye-relative world coordinates
     glm::vec3 Normal;      // world, unit (Gouraud, Phong)
-    float Key;             // as RasterVertex::Key: 1/w for perspective weights
-    float Intensity;       // Gouraud: lit once per vertex
   };
   std::vector<RasterVertex> VertexRaster;
   std::vector<ShadingVertex> VertexShading;
+  std::vector<float> VertexIntensity;     // Gouraud: each vertex lit once; empty otherwise
   std::vector<glm::vec3> FallbackNormals; // when the mesh has none
 
   // Visibility buffer: each pixel's nearness key (1/w, or -depth under parallel projection;
