@@ -500,7 +500,9 @@ void Renderer::BinTriangles(const Frame& f, RenderStats& stats)
           // set-up's signed area, by the same operations).
           std::vector<std::uint32_t>* bins =
             deferBackFaces && !clipped && SignedArea2(window) < 0.0 ? back : front;
-          for (int band = rowBegin / kBandHeight; band <= (rowEnd - 1) / kBandHeight; ++band)
+          // Rows are non-negative here: unsigned division is a plain shift.
+          const unsigned bandLast = unsigned(rowEnd - 1) / unsigned(kBandHeight);
+          for (unsigned band = unsigned(rowBegin) / unsigned(kBandHeight); band <= bandLast; ++band)
           {
             bins[band].push_back(static_cast<std::uint32_t>(t));
           }
