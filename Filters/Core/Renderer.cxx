@@ -664,8 +664,10 @@ struct TriangleBatch
 #if defined(__SSE2__)
 // SetUpTriangleBatch's loop body for triangles k and k + 1, one per lane: every operation is
 // the scalar one lane by lane (selects are and/andnot/or, negation flips the sign bit), so the
-// values are bit for bit those of the scalar body. GCC does not vectorise the scalar loop (its
-// int and bool results), and two lanes halve its instruction count, divisions included.
+// values are bit for bit those of the scalar body, except the sign of a NaN weight step (GCC
+// rewrites the scalar -(a) * b), which only a triangle that is not Live has and which is never
+// read. GCC does not vectorise the scalar loop (its int and bool results), and two lanes halve
+// its instruction count, divisions included.
 SCANSHADE_ALWAYS_INLINE void SetUpTrianglePair(
   TriangleBatch& b, int k, __m128d rowLow, __m128d rowHigh)
 {

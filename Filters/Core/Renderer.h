@@ -2,7 +2,8 @@
 // FrameBuffer. The only render path: the VTK mapper, the image filter, the ParaView
 // representation and the command line all call Renderer::Render.
 //
-// Stages, each timed:
+// Stages, each timed (3 and 4 run as one parallel pass, whose time is split as the bands' own
+// times for the two split):
 //  1. setup     per vertex: clip and window coordinates (double), nearness key, eye-relative
 //               position, world normal (Gouraud, Phong), in one record for scan conversion and
 //               one for shading set-up; Gouraud lights each shared vertex once, in batches.
@@ -14,9 +15,10 @@
 //               z-test keeps the nearer (ties keep the cell earlier in the input, whatever the
 //               drawing order). Front faces first; then each back face not provably hidden by
 //               what they drew.
-//  4. shading   per band: each covered pixel is shaded once, from the triangle that won it and
-//               its interpolated weights; Phong lights a row's pixels together in vectorised
-//               loops.
+//  4. shading   per band, right after its scan conversion: the triangles its pixels show set up
+//               once each, in list order; then each covered pixel is shaded once, from the
+//               triangle that won it and its interpolated weights; Phong lights a row's pixels
+//               together in vectorised loops.
 // Bands are independent and each pixel's arithmetic depends only on its triangle and position,
 // never on how bands are shared among threads: images are bit-identical for any thread count.
 #pragma once
@@ -66,8 +68,8 @@ struct RenderSettings
   float Background = 0.0f;
   bool TwoSidedLighting = true; // VTK's default: back-facing triangles are lit from behind
   bool BackfaceCulling = false;
-  /// Called from the rendering thread after each stage with the fraction done (0..1], e.g. to
-  /// move a progress bar; may be empty.
+  /// Called from the rendering thread after set-up, binning and the final pass with the fraction
+  /// done (0..1], e.g. to move a progress bar; may be empty.
   std::function<void(double)> Progress;
   /// Tests only: shade with the general kernel instead of the one specialised for the scene
   /// (the two give bit-identical images).
@@ -164,8 +166,9 @@ private:
   int Threads = 1;
 
   // Per vertex, rebuilt each frame in buffers that keep their capacity. What scan conversion
-  // reads of a vertex and what shading set-up reads are each one record, so that a triangle's
-  // random vertex accesses touch one cache line per corner, not one per attribute.
+  // reads of a vertex is one record, so that a triangle's vertex accesses touch one cache line
+  // per corner, not one per attribute; shading set-up reads its own record and the key of the
+  // raster one (and Gouraud's intensity).
   struct RasterVertex
   {
     glm::dvec2 Window;
@@ -182,7 +185,7 @@ private:
   };
   std::vector<RasterVertex> VertexRaster;
   std::vector<ShadingVertex> VertexShading;
-  std::vector<float> VertexIntensity;     // Gouraud: each vertex lit once; empty otherwise
+  std::vector<float> VertexIntensity;     // Gouraud: each vertex lit once; unused otherwise
   std::vector<glm::vec3> FallbackNormals; // when the mesh has none
 
   // Visibility buffer: each pixel's nearness key (1/w, or -depth under parallel projection;

@@ -220,6 +220,18 @@ int main()
       mismatches += paired[1] != FirstCentreAtOrAfter(y, 0, 1080);
     }
     CHECK(mismatches == 0);
+    // The lower clamp the batched set-up uses (a band's first row).
+    int clampedMismatches = 0;
+    for (std::size_t k = 0; k < values.size(); ++k)
+    {
+      const double x = values[k], y = values[(k * 104729) % values.size()];
+      int paired[2];
+      FirstCentresAtOrAfter(
+        _mm_set_pd(y, x), _mm_set_pd(64.0, 32.0), _mm_set_pd(96.0, 64.0), paired);
+      clampedMismatches += paired[0] != FirstCentreAtOrAfter(x, 32, 64);
+      clampedMismatches += paired[1] != FirstCentreAtOrAfter(y, 64, 96);
+    }
+    CHECK(clampedMismatches == 0);
     // FloorsOf (the hidden back-face test) is std::floor within int range, lane by lane.
     int floorMismatches = 0;
     for (std::size_t k = 0; k < values.size(); ++k)
