@@ -104,6 +104,7 @@ struct Renderer::Frame
   bool IdentityModel; // the common case: no actor transform
   IlluminationModel Model;
   glm::vec3 ParallelViewVector; // towards the viewer
+  int BandShift;                // log2 of the rows per band: Renderer::BandShift
   int Bands;
   std::size_t Chunks;
   bool Bump; // a height map to perturb normals with, texture coordinates, a non-zero scale
@@ -199,7 +200,8 @@ bool Renderer::Render(
   f.IdentityModel = input.ModelMatrix == glm::dmat4(1.0);
   f.Model = IlluminationModel(input.Surface, input.Lights, input.View.Position);
   f.ParallelViewVector = SafeNormalize(-input.View.ViewDirection);
-  f.Bands = (settings.Height + kBandHeight - 1) / kBandHeight;
+  f.BandShift = BandShift(settings.Height);
+  f.Bands = (settings.Height + (1 << f.BandShift) - 1) >> f.BandShift;
   f.Chunks = (mesh.Triangles.size() + kChunkSize - 1) / kChunkSize;
   f.Bump = input.Bump && input.Bump->IsValid() && input.BumpScale != 0.0f && mesh.HasTexCoords() &&
     settings.Mode != ShadingMode::Gouraud;
@@ -399,9 +401,11 @@ void Renderer::BinTriangles(const Frame& f, RenderStats& stats)
   }
   const bool deferBackFaces = !f.Settings->DrawHiddenBackFaces;
   const bool cull = f.Settings->BackfaceCulling;
+  const unsigned bandShift = unsigned(f.BandShift);
 
   this->For(f.Chunks,
-    [&, width, height, deferBackFaces, cull](std::size_t chunkBegin, std::size_t chunkEnd)
+    [&, width, height, deferBackFaces, cull, bandShift](
+      std::size_t chunkBegin, std::size_t chunkEnd)
     {
       // Locals, not members read through this: the bins' push_back could alias them, so the
       // compiler would reload each of them for every triangle.
@@ -500,9 +504,9 @@ void Renderer::BinTriangles(const Frame& f, RenderStats& stats)
           // set-up's signed area, by the same operations).
           std::vector<std::uint32_t>* bins =
             deferBackFaces && !clipped && SignedArea2(window) < 0.0 ? back : front;
-          // Rows are non-negative here: unsigned division is a plain shift.
-          const unsigned bandLast = unsigned(rowEnd - 1) / unsigned(kBandHeight);
-          for (unsigned band = unsigned(rowBegin) / unsigned(kBandHeight); band <= bandLast; ++band)
+          // Rows are non-negative here: their band is a plain shift.
+          const unsigned bandLast = unsigned(rowEnd - 1) >> bandShift;
+          for (unsigned band = unsigned(rowBegin) >> bandShift; band <= bandLast; ++band)
           {
             bins[band].push_back(static_cast<std::uint32_t>(t));
           }
@@ -1088,8 +1092,8 @@ std::size_t Renderer::RasterizeBand(const Frame& f, Scratch& scratch, int band)
 {
   const int width = f.Settings->Width;
   const int height = f.Settings->Height;
-  const int rowBegin = band * kBandHeight;
-  const int rowEnd = std::min(height, rowBegin + kBandHeight);
+  const int rowBegin = band << f.BandShift;
+  const int rowEnd = std::min(height, rowBegin + (1 << f.BandShift));
   // Only the keys the last frame touched are cleared: a pixel whose key stays -inf is
   // background, whatever its stale triangle and weights say.
   for (int row = rowBegin; row < rowEnd; ++row)
@@ -1763,8 +1767,8 @@ void Renderer::LightVertices(const Frame& f, Scratch& scratch, std::size_t begin
 std::size_t Renderer::ShadeBand(const Frame& f, Scratch& scratch, int band)
 {
   const int width = f.Settings->Width;
-  const int rowBegin = band * kBandHeight;
-  const int rowEnd = std::min(f.Settings->Height, rowBegin + kBandHeight);
+  const int rowBegin = band << f.BandShift;
+  const int rowEnd = std::min(f.Settings->Height, rowBegin + (1 << f.BandShift));
   PixelBatch& batch = scratch.Batch;
   batch.Reserve(std::size_t(width));
   batch.ParallelView = f.ParallelViewVector;

@@ -81,6 +81,12 @@ int main()
     odd.Width = 157;
     odd.Height = 101;
     CHECK(Compare(scene, odd).Same);
+    // Tall enough for bands of 64 rows (Renderer::BandShift), the last one partial.
+    RenderSettings tall = settings;
+    tall.Width = 97;
+    tall.Height = 1100;
+    CHECK(Renderer::BandShift(tall.Height) == 6);
+    CHECK(Compare(scene, tall).Same);
     std::cout << "sphere from outside: " << outcome.Skipped << " of 6 x " << sphere.Triangles.size()
               << " skipped\n";
     CHECK(outcome.Skipped > 6 * sphere.Triangles.size() / 4);
