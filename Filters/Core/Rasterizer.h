@@ -70,7 +70,29 @@ inline void FloorsOf(__m128d x, int out[2])
   const __m128i minusOne = _mm_shuffle_epi32(_mm_castpd_si128(above), _MM_SHUFFLE(2, 0, 2, 0));
   _mm_storel_epi64(reinterpret_cast<__m128i*>(out), _mm_add_epi32(truncated, minusOne));
 }
+
+/// The bounding box of count >= 1 corners with x and y in the two lanes: corner by corner
+/// glm::min(low, c) and glm::max(high, c), which are _mm_min_pd(c, low) and _mm_max_pd(c, high),
+/// so the scalar box's values, NaN and signed zeros included.
+inline void CornerBox(const glm::dvec2* corners, int count, __m128d& low, __m128d& high)
+{
+  low = high = _mm_loadu_pd(&corners[0].x);
+  for (int k = 1; k < count; ++k)
+  {
+    const __m128d corner = _mm_loadu_pd(&corners[k].x);
+    low = _mm_min_pd(corner, low);
+    high = _mm_max_pd(corner, high);
+  }
+}
 #endif
+
+/// floor(x) for x within int range, as FloorsOf computes it lane by lane: truncation, less one
+/// where it rounded up.
+inline int FloorOf(double x)
+{
+  const int truncated = static_cast<int>(x);
+  return truncated - (static_cast<double>(truncated) > x ? 1 : 0);
+}
 
 /// Twice the signed area of a window-space triangle: positive when counter-clockwise (front
 /// facing in VTK's and OpenGL's convention, y up).

@@ -455,14 +455,8 @@ void Renderer::BinTriangles(const Frame& f, RenderStats& stats)
           // x and y in the two lanes of one register: the same min, max, truncation and
           // comparison as glm::min, glm::max and FirstCentreAtOrAfter, lane by lane, so the
           // same integers in half the instructions (binning is bound by their count).
-          __m128d lowPair = _mm_loadu_pd(&window[0].x);
-          __m128d highPair = lowPair;
-          for (int k = 1; k < corners; ++k)
-          {
-            const __m128d corner = _mm_loadu_pd(&window[k].x);
-            lowPair = _mm_min_pd(corner, lowPair);   // (corner < low) ? corner : low
-            highPair = _mm_max_pd(corner, highPair); // (high < corner) ? corner : high
-          }
+          __m128d lowPair, highPair;
+          CornerBox(window, corners, lowPair, highPair);
           const __m128d size = _mm_set_pd(double(height), double(width));
           int begins[2], ends[2];
           FirstCentresAtOrAfter(lowPair, size, begins);
@@ -934,11 +928,8 @@ bool HiddenBackFace(const glm::dvec2 (&window)[3], const float (&key)[3], int wi
 {
 #if defined(__SSE2__)
   // x and y in the lanes of one register, as in binning: glm::min and glm::max lane by lane.
-  const __m128d corner0 = _mm_loadu_pd(&window[0].x);
-  const __m128d corner1 = _mm_loadu_pd(&window[1].x);
-  const __m128d corner2 = _mm_loadu_pd(&window[2].x);
-  const __m128d lowPair = _mm_min_pd(corner2, _mm_min_pd(corner1, corner0));
-  const __m128d highPair = _mm_max_pd(corner2, _mm_max_pd(corner1, corner0));
+  __m128d lowPair, highPair;
+  CornerBox(window, 3, lowPair, highPair);
   glm::dvec2 low, high;
   _mm_storeu_pd(&low.x, lowPair);
   _mm_storeu_pd(&high.x, highPair);
@@ -968,13 +959,8 @@ bool HiddenBackFace(const glm::dvec2 (&window)[3], const float (&key)[3], int wi
   FloorsOf(lowPair, lowFloor);
   FloorsOf(highPair, highFloor);
 #else
-  auto floorOf = [](double x)
-  {
-    const int truncated = static_cast<int>(x);
-    return truncated - (static_cast<double>(truncated) > x ? 1 : 0);
-  };
-  const int lowFloor[2] = { floorOf(low.x), floorOf(low.y) };
-  const int highFloor[2] = { floorOf(high.x), floorOf(high.y) };
+  const int lowFloor[2] = { FloorOf(low.x), FloorOf(low.y) };
+  const int highFloor[2] = { FloorOf(high.x), FloorOf(high.y) };
 #endif
   const int rowLow = std::max(rowBegin, lowFloor[1] - 1);
   const int rowHigh = std::min(rowEnd - 1, highFloor[1] + 1);

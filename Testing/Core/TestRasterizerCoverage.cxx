@@ -1,7 +1,7 @@
 // The fill rule: a screen-filling random triangulation covers every pixel centre exactly once
 // (no crack, no pixel written twice), ties at pixel centres included; a closed mesh covers each
 // pixel inside its silhouette exactly once from the front and once from the back; the two-lane
-// FirstCentresAtOrAfter gives the scalar one's integers and FloorsOf std::floor's.
+// FirstCentresAtOrAfter gives the scalar one's integers, and FloorsOf and FloorOf std::floor's.
 #include "CoreTest.h"
 #include "Rasterizer.h"
 
@@ -244,6 +244,7 @@ int main()
       int floors[2];
       FloorsOf(_mm_set_pd(y, x), floors);
       floorMismatches += floors[0] != int(std::floor(x)) || floors[1] != int(std::floor(y));
+      floorMismatches += FloorOf(x) != int(std::floor(x)) || FloorOf(y) != int(std::floor(y));
     }
     CHECK(floorMismatches == 0);
   }
