@@ -634,9 +634,9 @@ namespace
 // The array image gets for name: the previous frame's when nothing holds it but the bridge (and
 // the very image being refilled), so that a frame at an unchanged size neither allocates nor
 // faults in fresh pages; a new one otherwise, so that an array a caller kept is never
-// overwritten.
+// overwritten. True when the previous frame's array is kept.
 template <class ArrayType>
-void PrepareArray(
+bool PrepareArray(
   vtkSmartPointer<ArrayType>& kept, vtkImageData* image, const char* name, vtkIdType count)
 {
   const bool heldByImage = kept && image->GetPointData()->GetArray(name) == kept.Get();
@@ -646,7 +646,9 @@ void PrepareArray(
     kept = vtkSmartPointer<ArrayType>::New();
     kept->SetName(name);
     kept->SetNumberOfTuples(count);
+    return false;
   }
+  return true;
 }
 
 } // namespace
@@ -680,9 +682,18 @@ bool RenderBridge::Render(
   const std::string useBackend =
     backend && std::strcmp(backend, "Sequential") == 0 ? "STDThread" : (backend ? backend : "");
   const vtkIdType pixels = vtkIdType(settings.Width) * settings.Height;
-  PrepareArray(this->KeptIntensity, image, "Intensity", pixels);
-  PrepareArray(this->KeptDepth, image, "Depth", pixels);
-  PrepareArray(this->KeptMask, image, "Mask", pixels);
+  bool kept = PrepareArray(this->KeptIntensity, image, "Intensity", pixels);
+  kept = PrepareArray(this->KeptDepth, image, "Depth", pixels) && kept;
+  kept = PrepareArray(this->KeptMask, image, "Mask", pixels) && kept;
+  // The renderer leaves the last frame's background where it is only if the arrays still hold
+  // that frame: the same arrays, not modified since (VTK's rule: whoever writes an array calls
+  // Modified()). New arrays may reuse the old ones' addresses, so the frame forgets either way.
+  if (!kept || this->KeptIntensity->GetMTime() != this->KeptIntensityTime ||
+    this->KeptDepth->GetMTime() != this->KeptDepthTime ||
+    this->KeptMask->GetMTime() != this->KeptMaskTime)
+  {
+    this->Frame.ForgetContents();
+  }
   this->Frame.ExternalIntensity = this->KeptIntensity->GetPointer(0);
   this->Frame.ExternalDepth = this->KeptDepth->GetPointer(0);
   this->Frame.ExternalMask = this->KeptMask->GetPointer(0);
@@ -725,6 +736,9 @@ bool RenderBridge::Render(
     array->Modified();
     image->GetPointData()->AddArray(array); // replaces an array of the same name
   }
+  this->KeptIntensityTime = this->KeptIntensity->GetMTime();
+  this->KeptDepthTime = this->KeptDepth->GetMTime();
+  this->KeptMaskTime = this->KeptMask->GetMTime();
   image->GetPointData()->SetActiveScalars("Intensity");
   return true;
 }

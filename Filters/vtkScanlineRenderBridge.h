@@ -131,7 +131,8 @@ public:
   /// Renders the current mesh into image, in place: its Intensity (active scalars), Depth and
   /// Mask point arrays are the memory the renderer writes, so a frame is never copied. The
   /// arrays of the last frame are reused while nothing but the bridge and image holds them; an
-  /// array a caller kept from an earlier frame is never overwritten. threads = 0 uses
+  /// array a caller kept from an earlier frame is never overwritten, and one modified since
+  /// (Modified()) is written whole again. threads = 0 uses
   /// vtkSMPTools' default (VTK_SMP_MAX_THREADS); the STDThread backend is chosen when VTK's
   /// default is Sequential. On failure image is left as it was.
   bool Render(Scene scene, const RenderSettings& settings, int threads, vtkImageData* image,
@@ -152,6 +153,10 @@ private:
   vtkSmartPointer<vtkFloatArray> KeptIntensity;
   vtkSmartPointer<vtkFloatArray> KeptDepth;
   vtkSmartPointer<vtkUnsignedCharArray> KeptMask;
+  // Their modification times when the last frame was written into them.
+  vtkMTimeType KeptIntensityTime = 0;
+  vtkMTimeType KeptDepthTime = 0;
+  vtkMTimeType KeptMaskTime = 0;
 };
 
 } // namespace scanshade

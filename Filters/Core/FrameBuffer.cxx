@@ -9,6 +9,10 @@ bool FrameBuffer::Resize(int width, int height)
   {
     return false;
   }
+  if (width != this->Width || height != this->Height)
+  {
+    this->ForgetContents();
+  }
   this->Width = width;
   this->Height = height;
   if (this->IsExternal())

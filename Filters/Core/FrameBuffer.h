@@ -30,7 +30,17 @@ struct FrameBuffer
   float* ExternalDepth = nullptr;
   std::uint8_t* ExternalMask = nullptr;
 
-  /// False (and nothing changed) when the size is not positive or exceeds kMaxPixels.
+  /// Which render wrote the pixels: set by Renderer::Render to a number no other render in the
+  /// process uses, 0 while the pixels may hold anything else. A renderer that finds its own last
+  /// stamp here (on the same storage, size and background) knows the pixels outside that frame's
+  /// covered columns are background already and does not write them again: at 1920x1080 most of
+  /// a frame is background, 9 bytes a pixel. Whoever writes the pixels otherwise, or moves the
+  /// external storage, must call ForgetContents() first.
+  std::uint64_t RenderStamp = 0;
+  void ForgetContents() { this->RenderStamp = 0; }
+
+  /// False (and nothing changed) when the size is not positive or exceeds kMaxPixels. A new
+  /// size forgets the contents.
   bool Resize(int width, int height);
   bool IsExternal() const
   {

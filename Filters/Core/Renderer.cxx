@@ -8,6 +8,7 @@
 #include <glm/matrix.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -108,6 +109,7 @@ struct Renderer::Frame
   int Bands;
   std::size_t Chunks;
   bool Bump; // a height map to perturb normals with, texture coordinates, a non-zero scale
+  bool OutputHoldsLastFrame; // the output is this renderer's last frame, untouched since
 
   // The unit vector towards the viewer from eye-relative point p.
   glm::vec3 ViewVector(const glm::vec3& p) const
@@ -222,6 +224,14 @@ bool Renderer::Render(
   {
     return false;
   }
+  // Decided before anything below resets the row ranges; the stamp is cleared until this
+  // frame is complete, so a frame that fails half-way is never taken for background.
+  f.OutputHoldsLastFrame = this->LastStamp != 0 && frame.RenderStamp == this->LastStamp &&
+    this->KeyWidth == settings.Width && this->KeyHeight == settings.Height &&
+    frame.IntensityData() == this->LastIntensity && frame.DepthData() == this->LastDepth &&
+    frame.MaskData() == this->LastMask &&
+    glm::floatBitsToUint(settings.Background) == glm::floatBitsToUint(this->LastBackground);
+  frame.ForgetContents();
   this->PixelKey.resize(frame.GetNumberOfPixels());
   this->PixelTriangle.resize(frame.GetNumberOfPixels());
   this->PixelWeights.resize(frame.GetNumberOfPixels());
@@ -235,6 +245,8 @@ bool Renderer::Render(
     this->KeyWidth = settings.Width;
     this->KeyHeight = settings.Height;
   }
+  this->CoveredFirst.resize(settings.Height);
+  this->CoveredLast.resize(settings.Height);
 
   RenderStats local;
   auto progress = [&settings](double fraction)
@@ -275,6 +287,12 @@ bool Renderer::Render(
     });
   progress(1.0);
   const Clock::time_point shaded = Clock::now();
+  static std::atomic<std::uint64_t> stamps{ 0 };
+  this->LastStamp = frame.RenderStamp = ++stamps;
+  this->LastIntensity = frame.IntensityData();
+  this->LastDepth = frame.DepthData();
+  this->LastMask = frame.MaskData();
+  this->LastBackground = settings.Background;
 
   if (stats)
   {
@@ -1082,8 +1100,11 @@ std::size_t Renderer::RasterizeBand(const Frame& f, Scratch& scratch, int band)
   const int rowEnd = std::min(height, rowBegin + (1 << f.BandShift));
   // Only the keys the last frame touched are cleared: a pixel whose key stays -inf is
   // background, whatever its stale triangle and weights say.
+  const bool keepBackground = f.OutputHoldsLastFrame;
   for (int row = rowBegin; row < rowEnd; ++row)
   {
+    this->CoveredFirst[row] = keepBackground ? this->RowFirst[row] : 0;
+    this->CoveredLast[row] = keepBackground ? this->RowLast[row] : width;
     const auto rowStart = this->PixelKey.begin() + std::ptrdiff_t(row) * width;
     std::fill(rowStart + this->RowFirst[row],
       rowStart + std::max(this->RowLast[row], this->RowFirst[row]),
@@ -1488,11 +1509,16 @@ struct Renderer::Kernels
     for (int row = rowBegin; row < rowEnd; ++row)
     {
       const std::size_t rowOffset = std::size_t(row) * width;
-      // Only [first, last) of the row was scan-converted; the rest is background.
+      // Only [first, last) of the row was scan-converted; the rest is background, which needs
+      // writing only where the output may hold something else: [coveredFirst, coveredLast).
       const std::size_t first = std::min<std::size_t>(r.RowFirst[row], width);
       const std::size_t last = std::max<std::size_t>(r.RowLast[row], first);
-      FillBackground(c, rowOffset, rowOffset + first);
-      FillBackground(c, rowOffset + last, rowOffset + width);
+      const std::size_t coveredFirst = std::min<std::size_t>(r.CoveredFirst[row], width);
+      const std::size_t coveredLast = std::max<std::size_t>(r.CoveredLast[row], coveredFirst);
+      FillBackground(c, rowOffset + coveredFirst,
+        rowOffset + std::max(coveredFirst, std::min(first, coveredLast)));
+      FillBackground(c, rowOffset + std::min(coveredLast, std::max(last, coveredFirst)),
+        rowOffset + coveredLast);
       std::size_t gathered = 0;
       for (std::size_t pixel = rowOffset + first; pixel < rowOffset + last; ++pixel)
       {

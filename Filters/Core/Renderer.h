@@ -127,7 +127,9 @@ public:
   Renderer& operator=(const Renderer&) = delete;
   void SetParallelFor(ParallelFor parallelFor, int threads);
 
-  /// Renders the scene; returns false (frame buffer untouched) on an invalid image size.
+  /// Renders the scene; returns false (frame buffer untouched) on an invalid image size. Into
+  /// a frame buffer that still holds this renderer's last frame (FrameBuffer::RenderStamp), only
+  /// the pixels that frame covered are written as background again.
   bool Render(const Scene& scene, const RenderSettings& settings, FrameBuffer& frame,
     RenderStats* stats = nullptr);
 
@@ -203,6 +205,18 @@ private:
   std::vector<int> RowLast;
   int KeyWidth = 0; // the image size the keys and row ranges describe
   int KeyHeight = 0;
+  // The last frame this renderer wrote: its stamp (FrameBuffer::RenderStamp), storage and
+  // background. An output that still carries them holds background outside each row's
+  // [RowFirst, RowLast) of that frame, which a band copies to [CoveredFirst, CoveredLast)
+  // before scan conversion rebuilds the ranges; shading writes background only inside those.
+  // Otherwise the copies span whole rows.
+  std::uint64_t LastStamp = 0;
+  const float* LastIntensity = nullptr;
+  const float* LastDepth = nullptr;
+  const std::uint8_t* LastMask = nullptr;
+  float LastBackground = 0.0f;
+  std::vector<int> CoveredFirst;
+  std::vector<int> CoveredLast;
 
   // Bins[chunk][band]: triangle ids of a chunk of the input touching a band, in input order;
   // BackBins the same for unclipped back faces, drawn after the rest unless hidden.

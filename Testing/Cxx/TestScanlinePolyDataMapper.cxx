@@ -1,7 +1,8 @@
 // vtkScanlinePolyDataMapper the way a VTK C++ pipeline uses a mapper: source, mapper, actor with
 // a vtkProperty, renderer with a camera and lights. Without a window, RenderImage() gives the
 // same image as vtkScanlineShade with the same parameters, bit for bit; the actor's matrix
-// moves the object; composite input renders. In a live window (run under xvfb-run) the image
+// moves the object; composite input renders; a frame rendered over the last one, or over
+// arrays modified since, equals a fresh one. In a live window (run under xvfb-run) the image
 // appears in the frame buffer, depth-composited with an ordinary OpenGL actor.
 #include "vtkScanlinePolyDataMapper.h"
 #include "vtkScanlineShade.h"
@@ -128,6 +129,19 @@ int main(int argc, char* argv[])
     actor->SetPosition(0.0, 0.0, 0.0);
     CHECK(before > 1000 && std::abs(after - before) < 0.02 * before);
     CHECK(x1 - x0 > 15.0);
+
+    // Back where it was, into the arrays that hold the moved frame: the background that frame
+    // left is trusted only while nobody has modified the arrays since.
+    CHECK(SameArrays(mapper->RenderImage(renderer, actor), shade->GetOutput()));
+    vtkImageData* image = mapper->GetOutputImage();
+    auto* intensity = vtkFloatArray::SafeDownCast(image->GetPointData()->GetArray("Intensity"));
+    CHECK(intensity && intensity->GetValue(0) == 0.0f);
+    if (intensity)
+    {
+      intensity->SetValue(0, 0.5f); // the bottom-left corner, background in every frame
+      intensity->Modified();
+    }
+    CHECK(SameArrays(mapper->RenderImage(renderer, actor), shade->GetOutput()));
 
     // Composite input, as ParaView hands mappers.
     vtkNew<vtkMultiBlockDataSet> blocks;
