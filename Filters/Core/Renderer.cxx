@@ -398,6 +398,67 @@ int ClipToPolygon(
 
 } // namespace
 
+// An unclipped back face as binning leaves it for scan conversion, which skips it in a band
+// whose front faces hide it: what that test needs, worked out once from the corners binning
+// has at hand, so that a skipped face is never read again. Gathering the corners again in
+// every band cost scan conversion a fifth of its time at 1.3M triangles (23.9 -> 18.5 ms, one
+// thread; binning 9.2 -> 11.4 ms).
+struct Renderer::BackFace
+{
+  std::uint32_t Triangle;
+  float Nearest; // the largest key a pixel it covers can get, with the margin; +inf: drawn
+  std::int16_t ColumnLow, ColumnHigh, RowLow, RowHigh; // the widened box, inclusive, unclamped
+};
+
+namespace
+{
+
+// The face's record, from its corners' keys, box (low, high) and SignedArea2. It loses the
+// z-test at every pixel it could cover where the keys there all exceed Nearest. A pixel's key
+// is K0 + b1 (K1 - K0) + b2 (K2 - K0) in float, from the weights at a covered pixel centre,
+// which are within the triangle up to roundings: the key exceeds the largest corner key by at
+// most a few float ulps of |K| plus (K differences) times the weights' excess. That excess stays
+// below 1e-3 only for triangles that are not slivers (twice the area at least 1e-6 of the squared
+// bounding box side: the weight planes keep about ten correct digits), not tiny (side at least 1/16
+// pixel) and not far outside the image (|coordinates| <= 16384: the coverage of a centre is decided
+// within about 2e-11 pixels); other triangles are drawn. The margin below is ten times that bound.
+// Keys must not all be subnormal: there each operation rounds by a fixed step the relative margin
+// does not cover (with the largest |K| at least FLT_MIN the margin is above 80 such steps). The
+// bounding box is widened by a pixel, so a span end rounded past a corner stays inside it.
+Renderer::BackFace MakeBackFace(std::uint32_t triangle, const float (&key)[3], double area2,
+  const glm::dvec2& low, const glm::dvec2& high)
+{
+  const double side = std::max(high.x - low.x, high.y - low.y);
+  constexpr double kFar = 16384.0;
+  const float largest = std::max({ std::abs(key[0]), std::abs(key[1]), std::abs(key[2]) });
+  // Non-short-circuit &: one well-predicted branch instead of seven (every one false for NaN).
+  const bool drawable = (side >= 1.0 / 16.0) & (std::abs(area2) >= 1e-6 * side * side) &
+    (low.x >= -kFar) & (low.y >= -kFar) & (high.x <= kFar) & (high.y <= kFar) &
+    (largest >= std::numeric_limits<float>::min());
+  Renderer::BackFace face;
+  face.Triangle = triangle;
+  if (!drawable)
+  {
+    // Never hidden: no band misses the box, and no key is above +inf.
+    face.Nearest = std::numeric_limits<float>::infinity();
+    face.ColumnLow = face.RowLow = std::numeric_limits<std::int16_t>::min();
+    face.ColumnHigh = face.RowHigh = std::numeric_limits<std::int16_t>::max();
+    return face;
+  }
+  face.Nearest = std::max({ key[0], key[1], key[2] }) +
+    1e-5f * (std::abs(key[0]) + std::abs(key[1]) + std::abs(key[2])) +
+    1e-2f * (std::abs(key[1] - key[0]) + std::abs(key[2] - key[0]));
+  // floor as truncation and a correction (FloorOf): exact within +-16384, and without SSE4.1
+  // (the portable build) std::floor is a long sequence. Widened by one: int16 holds them.
+  face.RowLow = std::int16_t(FloorOf(low.y) - 1);
+  face.RowHigh = std::int16_t(FloorOf(high.y) + 1);
+  face.ColumnLow = std::int16_t(FloorOf(low.x) - 1);
+  face.ColumnHigh = std::int16_t(FloorOf(high.x) + 1);
+  return face;
+}
+
+} // namespace
+
 void Renderer::BinTriangles(const Frame& f, RenderStats& stats)
 {
   const TriangleMesh& mesh = *f.Input->Mesh;
@@ -405,10 +466,10 @@ void Renderer::BinTriangles(const Frame& f, RenderStats& stats)
   const int height = f.Settings->Height;
   this->BandTriangles.resize(f.Bands);
   this->ChunkClipped.assign(f.Chunks, 0);
-  for (auto* bins : { &this->Bins, &this->BackBins })
+  auto reset = [&f](auto& bins)
   {
-    bins->resize(f.Chunks);
-    for (auto& chunk : *bins)
+    bins.resize(f.Chunks);
+    for (auto& chunk : bins)
     {
       chunk.resize(f.Bands);
       for (auto& band : chunk)
@@ -416,7 +477,9 @@ void Renderer::BinTriangles(const Frame& f, RenderStats& stats)
         band.clear(); // keeps its capacity for the next frame
       }
     }
-  }
+  };
+  reset(this->Bins);
+  reset(this->BackBins);
   const bool deferBackFaces = !f.Settings->DrawHiddenBackFaces;
   const bool cull = f.Settings->BackfaceCulling;
   const unsigned bandShift = unsigned(f.BandShift);
@@ -434,7 +497,7 @@ void Renderer::BinTriangles(const Frame& f, RenderStats& stats)
         const std::size_t first = chunk * kChunkSize;
         const std::size_t last = std::min(first + kChunkSize, mesh.Triangles.size());
         std::vector<std::uint32_t>* front = this->Bins[chunk].data();
-        std::vector<std::uint32_t>* back = this->BackBins[chunk].data();
+        std::vector<BackFace>* back = this->BackBins[chunk].data();
         for (std::size_t t = first; t < last; ++t)
         {
           const glm::u32vec3& tri = triangles[t];
@@ -512,15 +575,41 @@ void Renderer::BinTriangles(const Frame& f, RenderStats& stats)
           {
             continue;
           }
+          // Rows are non-negative here: their band is a plain shift.
+          const unsigned bandFirst = unsigned(rowBegin) >> bandShift;
+          const unsigned bandLast = unsigned(rowEnd - 1) >> bandShift;
           // Unclipped back faces wait in bins of their own until the front faces are drawn (the
           // set-up's signed area, by the same operations).
-          std::vector<std::uint32_t>* bins =
-            deferBackFaces && !clipped && SignedArea2(window) < 0.0 ? back : front;
-          // Rows are non-negative here: their band is a plain shift.
-          const unsigned bandLast = unsigned(rowEnd - 1) >> bandShift;
-          for (unsigned band = unsigned(rowBegin) >> bandShift; band <= bandLast; ++band)
+          const double area2 = deferBackFaces && !clipped ? SignedArea2(window) : 0.0;
+          if (area2 < 0.0)
           {
-            bins[band].push_back(static_cast<std::uint32_t>(t));
+            const float key[3] = { vertices[tri[0]].Key, vertices[tri[1]].Key,
+              vertices[tri[2]].Key };
+#if defined(__SSE2__)
+            glm::dvec2 low, high;
+            _mm_storeu_pd(&low.x, lowPair);
+            _mm_storeu_pd(&high.x, highPair);
+#endif
+            const BackFace face =
+              MakeBackFace(static_cast<std::uint32_t>(t), key, area2, low, high);
+            for (unsigned band = bandFirst; band <= bandLast; ++band)
+            {
+              // Field by field from registers: push_back(face) stored the fields to the stack
+              // one by one and loaded them as one 16-byte copy, a store-forwarding stall that
+              // cost binning 15% of its time.
+              BackFace& slot = back[band].emplace_back();
+              slot.Triangle = face.Triangle;
+              slot.Nearest = face.Nearest;
+              slot.ColumnLow = face.ColumnLow;
+              slot.ColumnHigh = face.ColumnHigh;
+              slot.RowLow = face.RowLow;
+              slot.RowHigh = face.RowHigh;
+            }
+            continue;
+          }
+          for (unsigned band = bandFirst; band <= bandLast; ++band)
+          {
+            front[band].push_back(static_cast<std::uint32_t>(t));
           }
         }
       }
@@ -929,61 +1018,16 @@ void FarthestPerTile(const float* keys, int width, int rowBegin, int rowEnd, con
   }
 }
 
-// Whether a back-facing unclipped triangle loses the z-test at every pixel it could cover.
-// A pixel's key is K0 + b1 (K1 - K0) + b2 (K2 - K0) in float, from the weights at a covered
-// pixel centre, which are within the triangle up to roundings: the key exceeds the largest
-// corner key by at most a few float ulps of |K| plus (K differences) times the weights' excess.
-// That excess stays below 1e-3 only for triangles that are not slivers (twice the area at least
-// 1e-6 of the squared bounding box side: the weight planes keep about ten correct digits), not
-// tiny (side at least 1/16 pixel) and not far outside the image (|coordinates| <= 16384: the
-// coverage of a centre is decided within about 2e-11 pixels); other triangles are drawn. The
-// margin below is ten times that bound. Keys must not all be subnormal: there each operation
-// rounds by a fixed step the relative margin does not cover (with the largest |K| at least
-// FLT_MIN the margin is above 80 such steps). The bounding box is widened by a pixel, so a span
-// end rounded past a corner stays inside it.
-bool HiddenBackFace(const glm::dvec2 (&window)[3], const float (&key)[3], int width, int rowBegin,
-  int rowEnd, const std::vector<float>& tiles)
+// Whether a back face binning prepared (MakeBackFace) loses the z-test at every pixel of the
+// band it could cover.
+bool HiddenBackFace(const Renderer::BackFace& face, int width, int rowBegin, int rowEnd,
+  const std::vector<float>& tiles)
 {
-#if defined(__SSE2__)
-  // x and y in the lanes of one register, as in binning: glm::min and glm::max lane by lane.
-  __m128d lowPair, highPair;
-  CornerBox(window, 3, lowPair, highPair);
-  glm::dvec2 low, high;
-  _mm_storeu_pd(&low.x, lowPair);
-  _mm_storeu_pd(&high.x, highPair);
-#else
-  const glm::dvec2 low = glm::min(glm::min(window[0], window[1]), window[2]);
-  const glm::dvec2 high = glm::max(glm::max(window[0], window[1]), window[2]);
-#endif
-  const double side = std::max(high.x - low.x, high.y - low.y);
-  const double area2 = SignedArea2(window);
-  constexpr double kFar = 16384.0;
-  const float largest = std::max({ std::abs(key[0]), std::abs(key[1]), std::abs(key[2]) });
-  // Non-short-circuit &: one well-predicted branch instead of seven (every one false for NaN).
-  const bool drawable = (side >= 1.0 / 16.0) & (std::abs(area2) >= 1e-6 * side * side) &
-    (low.x >= -kFar) & (low.y >= -kFar) & (high.x <= kFar) & (high.y <= kFar) &
-    (largest >= std::numeric_limits<float>::min());
-  if (!drawable)
-  {
-    return false;
-  }
-  const float nearest = std::max({ key[0], key[1], key[2] }) +
-    1e-5f * (std::abs(key[0]) + std::abs(key[1]) + std::abs(key[2])) +
-    1e-2f * (std::abs(key[1] - key[0]) + std::abs(key[2] - key[0]));
-  // floor as truncation and a correction: exact within +-16384, and without SSE4.1 (the
-  // portable build) std::floor is a long sequence, four of them the test's largest cost.
-#if defined(__SSE2__)
-  int lowFloor[2], highFloor[2];
-  FloorsOf(lowPair, lowFloor);
-  FloorsOf(highPair, highFloor);
-#else
-  const int lowFloor[2] = { FloorOf(low.x), FloorOf(low.y) };
-  const int highFloor[2] = { FloorOf(high.x), FloorOf(high.y) };
-#endif
-  const int rowLow = std::max(rowBegin, lowFloor[1] - 1);
-  const int rowHigh = std::min(rowEnd - 1, highFloor[1] + 1);
-  const int columnLow = std::max(0, lowFloor[0] - 1);
-  const int columnHigh = std::min(width - 1, highFloor[0] + 1);
+  const float nearest = face.Nearest;
+  const int rowLow = std::max(rowBegin, int(face.RowLow));
+  const int rowHigh = std::min(rowEnd - 1, int(face.RowHigh));
+  const int columnLow = std::max(0, int(face.ColumnLow));
+  const int columnHigh = std::min(width - 1, int(face.ColumnHigh));
   if (rowHigh < rowLow || columnHigh < columnLow)
   {
     return true; // the widened box misses the band or the image: nothing to cover
@@ -1199,22 +1243,18 @@ std::size_t Renderer::RasterizeBand(const Frame& f, Scratch& scratch, int band)
   std::size_t skipped = 0;
   for (std::size_t chunk = 0; chunk < f.Chunks; ++chunk)
   {
-    for (std::uint32_t t : this->BackBins[chunk][band])
+    for (const BackFace& face : this->BackBins[chunk][band])
     {
-      const glm::u32vec3& tri = mesh.Triangles[t];
-      const RasterVertex& v0 = this->VertexRaster[tri[0]];
-      const RasterVertex& v1 = this->VertexRaster[tri[1]];
-      const RasterVertex& v2 = this->VertexRaster[tri[2]];
-      const glm::dvec2 window[3] = { v0.Window, v1.Window, v2.Window };
-      const float key[3] = { v0.Key, v1.Key, v2.Key };
-      if (HiddenBackFace(window, key, width, rowBegin, rowEnd, scratch.TileFarthest))
+      if (HiddenBackFace(face, width, rowBegin, rowEnd, scratch.TileFarthest))
       {
         ++skipped;
         continue;
       }
       const auto entry = static_cast<std::uint32_t>(order.size());
-      order.push_back(t);
-      add(entry, v0, v1, v2);
+      order.push_back(face.Triangle);
+      const glm::u32vec3& tri = mesh.Triangles[face.Triangle];
+      add(
+        entry, this->VertexRaster[tri[0]], this->VertexRaster[tri[1]], this->VertexRaster[tri[2]]);
     }
   }
   flush();

@@ -147,6 +147,8 @@ public:
   /// Triangles per mesh: a visibility-buffer entry (the triangle's position in its band's list)
   /// must leave the two flag bits free.
   static constexpr std::size_t kMaxTriangles = kIdBits;
+  /// An unclipped back face as binning leaves it for scan conversion (defined in Renderer.cxx).
+  struct BackFace;
 
 private:
   struct Frame;
@@ -219,9 +221,10 @@ private:
   std::vector<int> CoveredLast;
 
   // Bins[chunk][band]: triangle ids of a chunk of the input touching a band, in input order;
-  // BackBins the same for unclipped back faces, drawn after the rest unless hidden.
+  // BackBins the same for unclipped back faces, as records of what the hidden test needs: they
+  // are drawn after the rest unless hidden.
   std::vector<std::vector<std::vector<std::uint32_t>>> Bins;
-  std::vector<std::vector<std::vector<std::uint32_t>>> BackBins;
+  std::vector<std::vector<std::vector<BackFace>>> BackBins;
   // BandTriangles[band]: the band's binned triangles in drawing order. Scan conversion stores
   // a pixel's position in this list, not its triangle id, so that shading keeps one set-up per
   // entry in a dense array instead of hashing ids.
