@@ -48,7 +48,10 @@ public:
   /// needed. The image has the renderer's size when it sits in a render window, else ImageSize.
   vtkImageData* RenderImage(vtkRenderer* renderer, vtkActor* actor);
 
-  /// The image of the last render (empty before the first, or after bad input).
+  /// The image of the last render (empty before the first, or after bad input). Its arrays are
+  /// reused by the next render while nobody else holds them, and only the pixels the last frame
+  /// covered are written as background again: a caller that writes into them calls Modified()
+  /// on the array (VTK's rule), and the next render writes them whole.
   vtkImageData* GetOutputImage() { return this->Image; }
 
   ///@{
