@@ -132,9 +132,9 @@ public:
   /// Mask point arrays are the memory the renderer writes, so a frame is never copied. The
   /// arrays of the last frame are reused while nothing but the bridge and image holds them; an
   /// array a caller kept from an earlier frame is never overwritten, and one modified since
-  /// (Modified()) is written whole again. threads = 0 uses
-  /// vtkSMPTools' default (VTK_SMP_MAX_THREADS); the STDThread backend is chosen when VTK's
-  /// default is Sequential. On failure image is left as it was.
+  /// (Modified()) is written whole again. threads = 0 uses vtkSMPTools' default
+  /// (VTK_SMP_MAX_THREADS); the STDThread backend is chosen when VTK's default is Sequential.
+  /// On failure image is left as it was.
   bool Render(Scene scene, const RenderSettings& settings, int threads, vtkImageData* image,
     std::string& error);
   const RenderStats& GetStats() const { return this->Stats; }

@@ -24,6 +24,12 @@ bool FrameBuffer::Resize(int width, int height)
     return true;
   }
   const std::size_t count = this->GetNumberOfPixels();
+  if (this->Intensity.size() != count || this->Depth.size() != count || this->Mask.size() != count)
+  {
+    // New storage (after a move from this buffer, or a switch from external storage), which
+    // may even sit where the old one was.
+    this->ForgetContents();
+  }
   this->Intensity.resize(count);
   this->Depth.resize(count);
   this->Mask.resize(count);

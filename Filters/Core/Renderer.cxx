@@ -224,14 +224,16 @@ bool Renderer::Render(
   {
     return false;
   }
-  // Decided before anything below resets the row ranges; the stamp is cleared until this
-  // frame is complete, so a frame that fails half-way is never taken for background.
+  // Decided before anything below resets the row ranges. Both stamps are cleared until this
+  // frame is complete, so that a frame that fails or throws half-way (into this buffer or, with
+  // the row ranges half rebuilt, into another) is never taken for background.
   f.OutputHoldsLastFrame = this->LastStamp != 0 && frame.RenderStamp == this->LastStamp &&
     this->KeyWidth == settings.Width && this->KeyHeight == settings.Height &&
     frame.IntensityData() == this->LastIntensity && frame.DepthData() == this->LastDepth &&
     frame.MaskData() == this->LastMask &&
     glm::floatBitsToUint(settings.Background) == glm::floatBitsToUint(this->LastBackground);
   frame.ForgetContents();
+  this->LastStamp = 0;
   this->PixelKey.resize(frame.GetNumberOfPixels());
   this->PixelTriangle.resize(frame.GetNumberOfPixels());
   this->PixelWeights.resize(frame.GetNumberOfPixels());

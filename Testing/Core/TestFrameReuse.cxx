@@ -8,6 +8,7 @@
 #include "CoreTest.h"
 #include "Renderer.h"
 
+#include <utility>
 #include <vector>
 
 using namespace scanshade;
@@ -97,16 +98,32 @@ int main()
     CHECK(frame.Intensity[0] == 0.5f);
     frame.ForgetContents();
 
-    // Another renderer writes the buffer in between: the first one's row ranges no longer
-    // describe it.
+    // Another renderer writes the buffer in between: the first one's row ranges (the far
+    // sphere's) no longer describe it, and the near sphere outside them must go.
     Renderer other;
-    renderer.Render(near, settings, frame);
-    other.Render(far, settings, frame);
-    CHECK(SameBits(frame, expectedFar));
     renderer.Render(far, settings, frame);
-    CHECK(SameBits(frame, expectedFar));
     other.Render(near, settings, frame);
     CHECK(SameBits(frame, expectedNear));
+    renderer.Render(far, settings, frame);
+    CHECK(SameBits(frame, expectedFar));
+
+    // A render that fails (an image size past the cap) leaves the buffer as it was, and still
+    // known: the next frame is right either way.
+    RenderSettings huge = settings;
+    huge.Width = 1 << 15;
+    huge.Height = 1 << 15;
+    CHECK(!renderer.Render(near, huge, frame));
+    renderer.Render(near, settings, frame);
+    CHECK(SameBits(frame, expectedNear));
+
+    // A buffer moved away: the one left behind has new storage, which may sit at the old
+    // address.
+    {
+      FrameBuffer moved = std::move(frame);
+      CHECK(SameBits(moved, expectedNear));
+    }
+    renderer.Render(far, settings, frame);
+    CHECK(SameBits(frame, expectedFar));
 
     // The renderer draws into another buffer in between: this one is no longer its last.
     FrameBuffer second;
