@@ -441,10 +441,9 @@ Renderer::BackFace MakeBackFace(std::uint32_t triangle, const float (&key)[3], d
   face.Triangle = triangle;
   if (!drawable)
   {
-    // Never hidden: no band misses the box, and no key is above +inf.
+    // Never hidden: HiddenBackFace draws a face whose Nearest is +inf.
     face.Nearest = std::numeric_limits<float>::infinity();
-    face.ColumnLow = face.RowLow = std::numeric_limits<std::int16_t>::min();
-    face.ColumnHigh = face.RowHigh = std::numeric_limits<std::int16_t>::max();
+    face.ColumnLow = face.RowLow = face.ColumnHigh = face.RowHigh = 0;
     return face;
   }
   face.Nearest = std::max({ key[0], key[1], key[2] }) +
@@ -1026,6 +1025,12 @@ bool HiddenBackFace(const Renderer::BackFace& face, int width, int rowBegin, int
   const std::vector<float>& tiles)
 {
   const float nearest = face.Nearest;
+  if (nearest == std::numeric_limits<float>::infinity())
+  {
+    // Not drawable (or a key at +inf, which no tile key exceeds): drawn. Before the box test,
+    // since a box beyond int16, in a tall image, would miss the band.
+    return false;
+  }
   const int rowLow = std::max(rowBegin, int(face.RowLow));
   const int rowHigh = std::min(rowEnd - 1, int(face.RowHigh));
   const int columnLow = std::max(0, int(face.ColumnLow));

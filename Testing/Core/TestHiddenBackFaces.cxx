@@ -2,7 +2,8 @@
 // spheres from outside (where nearly every back face is skipped) and from inside (where none
 // may be), an open bowl whose inside shows its back faces, exact ties between a triangle and
 // its reversed copy (the copy earlier in the list must win, as when drawing in input order),
-// and random soups of overlapping triangles from slivers to screen-sized.
+// a back face in an image of more rows than an int16 holds, and random soups of overlapping
+// triangles from slivers to screen-sized.
 #include "CoreScenes.h"
 #include "CoreTest.h"
 #include "Renderer.h"
@@ -173,6 +174,21 @@ int main()
       CHECK(outcome.Same);
       CHECK(outcome.Skipped == 0);
     }
+  }
+
+  // An image taller than an int16 counts rows: a back face filling it, its corners far outside
+  // (so never tested, always drawn), shows in every band, the top ones included.
+  {
+    TriangleMesh wall;
+    wall.Points = { { -3.0, -3.0, 0.0 }, { 0.0, 3.0, 0.0 }, { 3.0, -3.0, 0.0 } }; // clockwise
+    wall.Normals.assign(3, glm::vec3(0.0f, 0.0f, 1.0f));
+    wall.Triangles = { { 0, 1, 2 } };
+    RenderSettings tall = settings;
+    tall.Width = 4;
+    tall.Height = 33000;
+    const Scene scene = MakeScene(wall,
+      LookAt({ 0.0, 0.0, 2.0 }, { 0.0, 0.0, 0.0 }, 50.0, 4.0 / 33000.0, 0.5, 10.0, true, 1.0));
+    CHECK(Compare(scene, tall).Same);
   }
 
   // Random soups: triangles of random orientation and size crowd the view, so front and back
