@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <thread>
 
 namespace scanshade
 {
@@ -157,6 +158,56 @@ struct Renderer::Frame
   }
 };
 
+namespace
+{
+
+// One stage of a frame over units that the tasks of the frame's one parallel For claim in
+// runs: a quarter of a thread's share, as vtkSMPTools' default grain would make them (fewer
+// claims, and neighbouring bands, which share triangles and vertices, mostly on one thread).
+struct Stage
+{
+  std::size_t Units;
+  std::size_t Run;
+  std::atomic<std::size_t> Next{ 0 };
+  std::atomic<std::size_t> Done{ 0 };
+  Clock::time_point Finished;
+  Stage(std::size_t units, std::size_t threads)
+    : Units(units)
+    , Run(std::max<std::size_t>(1, units / (4 * threads)))
+  {
+  }
+  // Runs body(begin, end) on runs of units until none is left.
+  template <class Body>
+  void Work(Body&& body)
+  {
+    for (;;)
+    {
+      const std::size_t begin = this->Next.fetch_add(this->Run, std::memory_order_relaxed);
+      if (begin >= this->Units)
+      {
+        return;
+      }
+      const std::size_t end = std::min(this->Units, begin + this->Run);
+      body(begin, end);
+      if (this->Done.fetch_add(end - begin, std::memory_order_acq_rel) + (end - begin) ==
+        this->Units)
+      {
+        this->Finished = Clock::now();
+      }
+    }
+  }
+  // Waits until every unit is done: only runs some running task claimed can be outstanding.
+  void Await() const
+  {
+    while (this->Done.load(std::memory_order_acquire) < this->Units)
+    {
+      std::this_thread::yield();
+    }
+  }
+};
+
+} // namespace
+
 Renderer::Renderer()
 {
   this->For = [](std::size_t count, const std::function<void(std::size_t, std::size_t)>& body)
@@ -258,35 +309,64 @@ bool Renderer::Render(
       settings.Progress(fraction);
     }
   };
-  this->SetUpVertices(f);
-  progress(0.2);
-  const Clock::time_point setUp = Clock::now();
-  this->BinTriangles(f, local);
-  progress(0.3);
-  const Clock::time_point binned = Clock::now();
-  // Each band is scan-converted and shaded by one task: shading needs only its own band's
-  // visibility buffer, so one parallel pass does both (VTK 9.2's STDThread backend starts its
-  // threads anew for every For) and a thread goes on to its next band without waiting for the
-  // others. The split between the two is each band's own time, summed.
+  this->PrepareVertices(f);
+  this->PrepareBins(f);
   std::vector<std::size_t> skippedPerBand(f.Bands, 0);
   std::vector<std::size_t> shadedPerBand(f.Bands, 0);
   std::vector<double> rasterMsPerBand(f.Bands, 0.0);
   std::vector<double> shadingMsPerBand(f.Bands, 0.0);
-  this->For(std::size_t(f.Bands),
-    [&](std::size_t begin, std::size_t end)
+  // One parallel For a frame, not one per stage: VTK 9.2's STDThread backend starts a thread
+  // pool for every For (about 0.2 ms with two threads here). Each task claims vertex blocks,
+  // then chunks of the input to bin, then bands to scan-convert and shade, in turn; between
+  // stages it waits until every unit of the stage is done. Only units some running task has
+  // claimed can be outstanding, so the wait always ends, however the backend schedules the
+  // tasks (a sequential one runs the first task through the whole frame and the others find
+  // nothing left). Every unit writes its own part of the buffers, whichever thread runs it, so
+  // the images do not depend on the schedule.
+  const std::size_t threads = std::size_t(this->Threads);
+  Stage vertices(mesh.Points.size(), threads);
+  Stage chunks(f.Chunks, threads);
+  Stage bands(std::size_t(f.Bands), threads);
+  const std::thread::id caller = std::this_thread::get_id();
+  this->For(threads,
+    [&](std::size_t, std::size_t)
     {
-      std::unique_ptr<Scratch> scratch = this->AcquireScratch();
-      for (std::size_t band = begin; band < end; ++band)
+      vertices.Work(
+        [&](std::size_t begin, std::size_t end) { this->SetUpVertices(f, begin, end); });
+      vertices.Await();
+      // Progress only from the calling thread: observers (a GUI's progress bar) expect it there.
+      const bool onCaller = std::this_thread::get_id() == caller;
+      if (onCaller)
       {
-        const Clock::time_point bandStart = Clock::now();
-        skippedPerBand[band] = this->RasterizeBand(f, *scratch, int(band));
-        const Clock::time_point bandRasterized = Clock::now();
-        shadedPerBand[band] = this->ShadeBand(f, *scratch, int(band));
-        rasterMsPerBand[band] = Milliseconds(bandStart, bandRasterized);
-        shadingMsPerBand[band] = Milliseconds(bandRasterized, Clock::now());
+        progress(0.2);
       }
+      chunks.Work([&](std::size_t begin, std::size_t end) { this->BinTriangles(f, begin, end); });
+      chunks.Await();
+      if (onCaller)
+      {
+        progress(0.3);
+      }
+      // Each band is scan-converted and shaded by one task: shading needs only its own band's
+      // visibility buffer. The split between the two is each band's own time, summed.
+      std::unique_ptr<Scratch> scratch = this->AcquireScratch();
+      bands.Work(
+        [&](std::size_t begin, std::size_t end)
+        {
+          for (std::size_t band = begin; band < end; ++band)
+          {
+            const Clock::time_point bandStart = Clock::now();
+            skippedPerBand[band] = this->RasterizeBand(f, *scratch, int(band));
+            const Clock::time_point bandRasterized = Clock::now();
+            shadedPerBand[band] = this->ShadeBand(f, *scratch, int(band));
+            rasterMsPerBand[band] = Milliseconds(bandStart, bandRasterized);
+            shadingMsPerBand[band] = Milliseconds(bandRasterized, Clock::now());
+          }
+        });
       this->ReleaseScratch(std::move(scratch));
     });
+  // A stage without units ended where the one before it did.
+  const Clock::time_point setUp = vertices.Units ? vertices.Finished : start;
+  const Clock::time_point binned = chunks.Units ? chunks.Finished : setUp;
   progress(1.0);
   const Clock::time_point shaded = Clock::now();
   static std::atomic<std::uint64_t> stamps{ 0 };
@@ -306,6 +386,10 @@ bool Renderer::Render(
     for (std::size_t count : skippedPerBand)
     {
       local.BackFacesSkipped += count;
+    }
+    for (std::size_t clipped : this->ChunkClipped)
+    {
+      local.TrianglesClipped += clipped;
     }
     local.Threads = this->Threads;
     local.SetupMs = Milliseconds(start, setUp);
@@ -329,53 +413,50 @@ bool Renderer::Render(
   return true;
 }
 
-void Renderer::SetUpVertices(const Frame& f)
+void Renderer::PrepareVertices(const Frame& f)
 {
-  const TriangleMesh& mesh = *f.Input->Mesh;
-  const Camera& camera = f.Input->View;
-  const std::size_t count = mesh.Points.size();
-  const bool gouraud = f.Settings->Mode == ShadingMode::Gouraud;
+  const std::size_t count = f.Input->Mesh->Points.size();
   this->VertexRaster.resize(count);
   this->VertexShading.resize(count);
-  if (gouraud)
+  if (f.Settings->Mode == ShadingMode::Gouraud)
   {
     this->VertexIntensity.resize(count);
   }
+}
+
+void Renderer::SetUpVertices(const Frame& f, std::size_t begin, std::size_t end)
+{
+  const Camera& camera = f.Input->View;
+  const bool gouraud = f.Settings->Mode == ShadingMode::Gouraud;
   const int width = f.Settings->Width;
   const int height = f.Settings->Height;
   const bool identityModel = f.IdentityModel;
-
-  this->For(count,
-    [&](std::size_t begin, std::size_t end)
+  for (std::size_t i = begin; i < end; ++i)
+  {
+    const Frame::Projected projected = f.Project(i);
+    const glm::dvec4& clip = projected.Clip;
+    const std::uint32_t outcode = DepthOutcode(clip);
+    // Only vertices between the near and far planes are ever keyed (the others belong to
+    // clipped triangles, keyed per clipped corner); their w >= near > 0.
+    const float key = outcode == 0 ? NearnessKey(camera.Parallel, clip.w, projected.Depth) : 0.0f;
+    this->VertexRaster[i] = { ToWindow(clip, width, height), key, outcode };
+    ShadingVertex& shading = this->VertexShading[i];
+    shading.EyePosition = glm::vec3(projected.EyeRelative);
+    shading.Normal = glm::vec3(0.0f);
+    if (f.Normals)
     {
-      for (std::size_t i = begin; i < end; ++i)
-      {
-        const Frame::Projected projected = f.Project(i);
-        const glm::dvec4& clip = projected.Clip;
-        const std::uint32_t outcode = DepthOutcode(clip);
-        // Only vertices between the near and far planes are ever keyed (the others belong to
-        // clipped triangles, keyed per clipped corner); their w >= near > 0.
-        const float key =
-          outcode == 0 ? NearnessKey(camera.Parallel, clip.w, projected.Depth) : 0.0f;
-        this->VertexRaster[i] = { ToWindow(clip, width, height), key, outcode };
-        ShadingVertex& shading = this->VertexShading[i];
-        shading.EyePosition = glm::vec3(projected.EyeRelative);
-        shading.Normal = glm::vec3(0.0f);
-        if (f.Normals)
-        {
-          const glm::dvec3 normal((*f.Normals)[i]);
-          shading.Normal = SafeNormalize(identityModel ? normal : f.NormalMatrix * normal);
-        }
-      }
-      if (gouraud)
-      {
-        // Lit with the normal as given: right for every front-facing triangle. Back-facing ones
-        // under two-sided lighting relight their corners with flipped normals when they show.
-        std::unique_ptr<Scratch> scratch = this->AcquireScratch();
-        this->LightVertices(f, *scratch, begin, end);
-        this->ReleaseScratch(std::move(scratch));
-      }
-    });
+      const glm::dvec3 normal((*f.Normals)[i]);
+      shading.Normal = SafeNormalize(identityModel ? normal : f.NormalMatrix * normal);
+    }
+  }
+  if (gouraud)
+  {
+    // Lit with the normal as given: right for every front-facing triangle. Back-facing ones
+    // under two-sided lighting relight their corners with flipped normals when they show.
+    std::unique_ptr<Scratch> scratch = this->AcquireScratch();
+    this->LightVertices(f, *scratch, begin, end);
+    this->ReleaseScratch(std::move(scratch));
+  }
 }
 
 namespace
@@ -460,11 +541,8 @@ Renderer::BackFace MakeBackFace(std::uint32_t triangle, const float (&key)[3], d
 
 } // namespace
 
-void Renderer::BinTriangles(const Frame& f, RenderStats& stats)
+void Renderer::PrepareBins(const Frame& f)
 {
-  const TriangleMesh& mesh = *f.Input->Mesh;
-  const int width = f.Settings->Width;
-  const int height = f.Settings->Height;
   this->BandTriangles.resize(f.Bands);
   this->ChunkClipped.assign(f.Chunks, 0);
   auto reset = [&f](auto& bins)
@@ -481,143 +559,138 @@ void Renderer::BinTriangles(const Frame& f, RenderStats& stats)
   };
   reset(this->Bins);
   reset(this->BackBins);
+}
+
+void Renderer::BinTriangles(const Frame& f, std::size_t chunkBegin, std::size_t chunkEnd)
+{
+  const TriangleMesh& mesh = *f.Input->Mesh;
+  const int width = f.Settings->Width;
+  const int height = f.Settings->Height;
   const bool deferBackFaces = !f.Settings->DrawHiddenBackFaces;
   const bool cull = f.Settings->BackfaceCulling;
   const unsigned bandShift = unsigned(f.BandShift);
-
-  this->For(f.Chunks,
-    [&, width, height, deferBackFaces, cull, bandShift](
-      std::size_t chunkBegin, std::size_t chunkEnd)
+  // Locals, not members read through this: the bins' push_back could alias them, so the
+  // compiler would reload each of them for every triangle.
+  const glm::u32vec3* triangles = mesh.Triangles.data();
+  const RasterVertex* vertices = this->VertexRaster.data();
+  for (std::size_t chunk = chunkBegin; chunk < chunkEnd; ++chunk)
+  {
+    const std::size_t first = chunk * kChunkSize;
+    const std::size_t last = std::min(first + kChunkSize, mesh.Triangles.size());
+    std::vector<std::uint32_t>* front = this->Bins[chunk].data();
+    std::vector<BackFace>* back = this->BackBins[chunk].data();
+    for (std::size_t t = first; t < last; ++t)
     {
-      // Locals, not members read through this: the bins' push_back could alias them, so the
-      // compiler would reload each of them for every triangle.
-      const glm::u32vec3* triangles = mesh.Triangles.data();
-      const RasterVertex* vertices = this->VertexRaster.data();
-      for (std::size_t chunk = chunkBegin; chunk < chunkEnd; ++chunk)
+      const glm::u32vec3& tri = triangles[t];
+      const unsigned o0 = vertices[tri[0]].Outcode;
+      const unsigned o1 = vertices[tri[1]].Outcode;
+      const unsigned o2 = vertices[tri[2]].Outcode;
+      if (o0 & o1 & o2)
       {
-        const std::size_t first = chunk * kChunkSize;
-        const std::size_t last = std::min(first + kChunkSize, mesh.Triangles.size());
-        std::vector<std::uint32_t>* front = this->Bins[chunk].data();
-        std::vector<BackFace>* back = this->BackBins[chunk].data();
-        for (std::size_t t = first; t < last; ++t)
+        continue; // wholly in front of the near plane or beyond the far plane
+      }
+      glm::dvec2 window[kMaxClippedVertices];
+      int corners = 3;
+      const bool clipped = (o0 | o1 | o2) != 0;
+      if (!clipped)
+      {
+        for (int k = 0; k < 3; ++k)
         {
-          const glm::u32vec3& tri = triangles[t];
-          const unsigned o0 = vertices[tri[0]].Outcode;
-          const unsigned o1 = vertices[tri[1]].Outcode;
-          const unsigned o2 = vertices[tri[2]].Outcode;
-          if (o0 & o1 & o2)
-          {
-            continue; // wholly in front of the near plane or beyond the far plane
-          }
-          glm::dvec2 window[kMaxClippedVertices];
-          int corners = 3;
-          const bool clipped = (o0 | o1 | o2) != 0;
-          if (!clipped)
-          {
-            for (int k = 0; k < 3; ++k)
-            {
-              window[k] = vertices[tri[k]].Window;
-            }
-          }
-          else
-          {
-            ++this->ChunkClipped[chunk];
-            ClipVertex polygon[kMaxClippedVertices];
-            corners = ClipToPolygon([&f](std::size_t i) { return f.Project(i); }, tri, polygon);
-            for (int k = 0; k < corners; ++k)
-            {
-              window[k] = ToWindow(polygon[k].Clip, width, height);
-            }
-          }
-          if (corners < 3)
-          {
-            continue;
-          }
-#if defined(__SSE2__)
-          // x and y in the two lanes of one register: the same min, max, truncation and
-          // comparison as glm::min, glm::max and FirstCentreAtOrAfter, lane by lane, so the
-          // same integers in half the instructions (binning is bound by their count).
-          __m128d lowPair, highPair;
-          CornerBox(window, corners, lowPair, highPair);
-          const __m128d size = _mm_set_pd(double(height), double(width));
-          int begins[2], ends[2];
-          FirstCentresAtOrAfter(lowPair, size, begins);
-          FirstCentresAtOrAfter(highPair, size, ends);
-          const int columnBegin = begins[0], rowBegin = begins[1];
-          const int columnEnd = ends[0], rowEnd = ends[1];
-#else
-          glm::dvec2 low = window[0];
-          glm::dvec2 high = window[0];
-          for (int k = 1; k < corners; ++k)
-          {
-            low = glm::min(low, window[k]);
-            high = glm::max(high, window[k]);
-          }
-          const int rowBegin = FirstCentreAtOrAfter(low.y, 0, height);
-          const int rowEnd = FirstCentreAtOrAfter(high.y, 0, height);
-          const int columnBegin = FirstCentreAtOrAfter(low.x, 0, width);
-          const int columnEnd = FirstCentreAtOrAfter(high.x, 0, width);
-#endif
-          if (cull)
-          {
-            double area2 = 0.0; // shoelace: positive when counter-clockwise (front facing)
-            for (int k = 0; k < corners; ++k)
-            {
-              const glm::dvec2& next = window[k + 1 < corners ? k + 1 : 0];
-              area2 += window[k].x * next.y - next.x * window[k].y;
-            }
-            if (!(area2 > 0.0))
-            {
-              continue;
-            }
-          }
-          // Bounding box in pixel centres: a triangle that holds no centre is dropped here.
-          if (rowBegin >= rowEnd || columnBegin >= columnEnd)
-          {
-            continue;
-          }
-          // Rows are non-negative here: their band is a plain shift.
-          const unsigned bandFirst = unsigned(rowBegin) >> bandShift;
-          const unsigned bandLast = unsigned(rowEnd - 1) >> bandShift;
-          // Unclipped back faces wait in bins of their own until the front faces are drawn (the
-          // set-up's signed area, by the same operations).
-          const double area2 = deferBackFaces && !clipped ? SignedArea2(window) : 0.0;
-          if (area2 < 0.0)
-          {
-            const float key[3] = { vertices[tri[0]].Key, vertices[tri[1]].Key,
-              vertices[tri[2]].Key };
-#if defined(__SSE2__)
-            glm::dvec2 low, high;
-            _mm_storeu_pd(&low.x, lowPair);
-            _mm_storeu_pd(&high.x, highPair);
-#endif
-            const BackFace face =
-              MakeBackFace(static_cast<std::uint32_t>(t), key, area2, low, high);
-            for (unsigned band = bandFirst; band <= bandLast; ++band)
-            {
-              // Field by field from registers: push_back(face) stored the fields to the stack
-              // one by one and loaded them as one 16-byte copy, a store-forwarding stall that
-              // cost binning 15% of its time.
-              BackFace& slot = back[band].emplace_back();
-              slot.Triangle = face.Triangle;
-              slot.Nearest = face.Nearest;
-              slot.ColumnLow = face.ColumnLow;
-              slot.ColumnHigh = face.ColumnHigh;
-              slot.RowLow = face.RowLow;
-              slot.RowHigh = face.RowHigh;
-            }
-            continue;
-          }
-          for (unsigned band = bandFirst; band <= bandLast; ++band)
-          {
-            front[band].push_back(static_cast<std::uint32_t>(t));
-          }
+          window[k] = vertices[tri[k]].Window;
         }
       }
-    });
-  for (std::size_t clipped : this->ChunkClipped)
-  {
-    stats.TrianglesClipped += clipped;
+      else
+      {
+        ++this->ChunkClipped[chunk];
+        ClipVertex polygon[kMaxClippedVertices];
+        corners = ClipToPolygon([&f](std::size_t i) { return f.Project(i); }, tri, polygon);
+        for (int k = 0; k < corners; ++k)
+        {
+          window[k] = ToWindow(polygon[k].Clip, width, height);
+        }
+      }
+      if (corners < 3)
+      {
+        continue;
+      }
+#if defined(__SSE2__)
+      // x and y in the two lanes of one register: the same min, max, truncation and
+      // comparison as glm::min, glm::max and FirstCentreAtOrAfter, lane by lane, so the
+      // same integers in half the instructions (binning is bound by their count).
+      __m128d lowPair, highPair;
+      CornerBox(window, corners, lowPair, highPair);
+      const __m128d size = _mm_set_pd(double(height), double(width));
+      int begins[2], ends[2];
+      FirstCentresAtOrAfter(lowPair, size, begins);
+      FirstCentresAtOrAfter(highPair, size, ends);
+      const int columnBegin = begins[0], rowBegin = begins[1];
+      const int columnEnd = ends[0], rowEnd = ends[1];
+#else
+      glm::dvec2 low = window[0];
+      glm::dvec2 high = window[0];
+      for (int k = 1; k < corners; ++k)
+      {
+        low = glm::min(low, window[k]);
+        high = glm::max(high, window[k]);
+      }
+      const int rowBegin = FirstCentreAtOrAfter(low.y, 0, height);
+      const int rowEnd = FirstCentreAtOrAfter(high.y, 0, height);
+      const int columnBegin = FirstCentreAtOrAfter(low.x, 0, width);
+      const int columnEnd = FirstCentreAtOrAfter(high.x, 0, width);
+#endif
+      if (cull)
+      {
+        double area2 = 0.0; // shoelace: positive when counter-clockwise (front facing)
+        for (int k = 0; k < corners; ++k)
+        {
+          const glm::dvec2& next = window[k + 1 < corners ? k + 1 : 0];
+          area2 += window[k].x * next.y - next.x * window[k].y;
+        }
+        if (!(area2 > 0.0))
+        {
+          continue;
+        }
+      }
+      // Bounding box in pixel centres: a triangle that holds no centre is dropped here.
+      if (rowBegin >= rowEnd || columnBegin >= columnEnd)
+      {
+        continue;
+      }
+      // Rows are non-negative here: their band is a plain shift.
+      const unsigned bandFirst = unsigned(rowBegin) >> bandShift;
+      const unsigned bandLast = unsigned(rowEnd - 1) >> bandShift;
+      // Unclipped back faces wait in bins of their own until the front faces are drawn (the
+      // set-up's signed area, by the same operations).
+      const double area2 = deferBackFaces && !clipped ? SignedArea2(window) : 0.0;
+      if (area2 < 0.0)
+      {
+        const float key[3] = { vertices[tri[0]].Key, vertices[tri[1]].Key, vertices[tri[2]].Key };
+#if defined(__SSE2__)
+        glm::dvec2 low, high;
+        _mm_storeu_pd(&low.x, lowPair);
+        _mm_storeu_pd(&high.x, highPair);
+#endif
+        const BackFace face = MakeBackFace(static_cast<std::uint32_t>(t), key, area2, low, high);
+        for (unsigned band = bandFirst; band <= bandLast; ++band)
+        {
+          // Field by field from registers: push_back(face) stored the fields to the stack
+          // one by one and loaded them as one 16-byte copy, a store-forwarding stall that
+          // cost binning 15% of its time.
+          BackFace& slot = back[band].emplace_back();
+          slot.Triangle = face.Triangle;
+          slot.Nearest = face.Nearest;
+          slot.ColumnLow = face.ColumnLow;
+          slot.ColumnHigh = face.ColumnHigh;
+          slot.RowLow = face.RowLow;
+          slot.RowHigh = face.RowHigh;
+        }
+        continue;
+      }
+      for (unsigned band = bandFirst; band <= bandLast; ++band)
+      {
+        front[band].push_back(static_cast<std::uint32_t>(t));
+      }
+    }
   }
 }
 

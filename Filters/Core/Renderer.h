@@ -68,8 +68,9 @@ struct RenderSettings
   float Background = 0.0f;
   bool TwoSidedLighting = true; // VTK's default: back-facing triangles are lit from behind
   bool BackfaceCulling = false;
-  /// Called from the rendering thread after set-up, binning and the final pass with the fraction
-  /// done (0..1], e.g. to move a progress bar; may be empty.
+  /// Called on the thread that called Render with the fraction done (0..1], e.g. to move a
+  /// progress bar: 1 when the frame is done, and 0.2 and 0.3 after set-up and binning when the
+  /// calling thread takes part in the frame's parallel For (as with one thread); may be empty.
   std::function<void(double)> Progress;
   /// Tests only: shade with the general kernel instead of the one specialised for the scene
   /// (the two give bit-identical images).
@@ -125,6 +126,8 @@ public:
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
+  /// A frame runs one parallel For over `threads` tasks, which share out its stages' work
+  /// between them; it must not need any two sub-ranges to run at the same time.
   void SetParallelFor(ParallelFor parallelFor, int threads);
 
   /// Renders the scene; returns false (frame buffer untouched) on an invalid image size. Into
@@ -154,9 +157,13 @@ private:
   struct Frame;
   struct Kernels;
   struct Scratch;
-  void SetUpVertices(const Frame& f);
+  // The frame's stages, each over units any thread may claim: vertex blocks, chunks of the
+  // input, bands. The arrays are sized before the frame's one parallel For.
+  void PrepareVertices(const Frame& f);
+  void SetUpVertices(const Frame& f, std::size_t begin, std::size_t end);
   void LightVertices(const Frame& f, Scratch& scratch, std::size_t begin, std::size_t end);
-  void BinTriangles(const Frame& f, RenderStats& stats);
+  void PrepareBins(const Frame& f);
+  void BinTriangles(const Frame& f, std::size_t chunkBegin, std::size_t chunkEnd);
   // Returns the back faces it skipped as hidden.
   std::size_t RasterizeBand(const Frame& f, Scratch& scratch, int band);
   std::size_t ShadeBand(const Frame& f, Scratch& scratch, int band);

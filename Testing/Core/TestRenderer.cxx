@@ -12,6 +12,7 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -264,21 +265,37 @@ int main()
     }
   }
 
-  // Determinism: sequential, bands in reverse order one at a time, and three threads give
-  // bit-identical images.
+  // Determinism: the frame's stages are claimed unit by unit by whichever task comes first.
+  // Sequential; two threads, one of them starting late, so that the other claims the first
+  // units of each stage (and, the other way round, the late one the rest); and three threads
+  // give bit-identical images.
   {
     settings.Mode = ShadingMode::Phong;
-    FrameBuffer sequential, reversed, threaded;
+    FrameBuffer sequential, staggered, threaded;
     renderer.Render(scene, settings, sequential);
-    Renderer reverse;
-    reverse.SetParallelFor(
-      [](std::size_t count, const std::function<void(std::size_t, std::size_t)>& body)
-      {
-        for (std::size_t k = count; k-- > 0;)
-          body(k, k + 1);
-      },
-      1);
-    reverse.Render(scene, settings, reversed);
+    for (int late : { 0, 1 })
+    {
+      Renderer two;
+      two.SetParallelFor(
+        [late](std::size_t count, const std::function<void(std::size_t, std::size_t)>& body)
+        {
+          std::vector<std::thread> threads;
+          for (std::size_t t = 0; t < 2; ++t)
+            threads.emplace_back(
+              [&, t]()
+              {
+                if (int(t) == late)
+                  std::this_thread::sleep_for(std::chrono::milliseconds(2));
+                for (std::size_t k = t; k < count; k += 2)
+                  body(k, k + 1);
+              });
+          for (auto& thread : threads)
+            thread.join();
+        },
+        2);
+      two.Render(scene, settings, staggered);
+      CHECK(SameBits(sequential, staggered));
+    }
     Renderer three;
     three.SetParallelFor(
       [](std::size_t count, const std::function<void(std::size_t, std::size_t)>& body)
@@ -296,7 +313,6 @@ int main()
       },
       3);
     three.Render(scene, settings, threaded);
-    CHECK(SameBits(sequential, reversed));
     CHECK(SameBits(sequential, threaded));
     CHECK(AllFinite(sequential));
   }
