@@ -11,7 +11,9 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <limits>
+#include <mutex>
 #include <thread>
 
 namespace scanshade
@@ -169,18 +171,18 @@ struct Stage
   std::size_t Units;
   std::size_t Run;
   std::atomic<std::size_t> Next{ 0 };
-  std::atomic<std::size_t> Done{ 0 };
+  alignas(64) std::atomic<std::size_t> Done{ 0 }; // apart from Next: no false sharing
   Clock::time_point Finished;
   Stage(std::size_t units, std::size_t threads)
     : Units(units)
     , Run(std::max<std::size_t>(1, units / (4 * threads)))
   {
   }
-  // Runs body(begin, end) on runs of units until none is left.
+  // Runs body(begin, end) on runs of units until none is left, or until a task failed.
   template <class Body>
-  void Work(Body&& body)
+  void Work(const std::atomic<bool>& failed, Body&& body)
   {
-    for (;;)
+    while (!failed.load(std::memory_order_relaxed))
     {
       const std::size_t begin = this->Next.fetch_add(this->Run, std::memory_order_relaxed);
       if (begin >= this->Units)
@@ -189,17 +191,22 @@ struct Stage
       }
       const std::size_t end = std::min(this->Units, begin + this->Run);
       body(begin, end);
+      // Read before the run is counted: a later stage, which starts only once it is, then
+      // always ends later.
+      const Clock::time_point now = Clock::now();
       if (this->Done.fetch_add(end - begin, std::memory_order_acq_rel) + (end - begin) ==
         this->Units)
       {
-        this->Finished = Clock::now();
+        this->Finished = now;
       }
     }
   }
-  // Waits until every unit is done: only runs some running task claimed can be outstanding.
-  void Await() const
+  // Waits until every unit is done, or a task failed: only runs some running task claimed can
+  // be outstanding, and a task that throws says so before it leaves.
+  void Await(const std::atomic<bool>& failed) const
   {
-    while (this->Done.load(std::memory_order_acquire) < this->Units)
+    while (this->Done.load(std::memory_order_acquire) < this->Units &&
+      !failed.load(std::memory_order_acquire))
     {
       std::this_thread::yield();
     }
@@ -327,43 +334,68 @@ bool Renderer::Render(
   Stage vertices(mesh.Points.size(), threads);
   Stage chunks(f.Chunks, threads);
   Stage bands(std::size_t(f.Bands), threads);
+  // An exception in a task ends the frame: the others stop claiming and waiting, and the first
+  // exception is rethrown here once the For is over (the frame buffer's stamp is already clear).
+  std::atomic<bool> failed{ false };
+  std::mutex failureMutex;
+  std::exception_ptr failure;
+  // Progress only on the calling thread, which observers (a GUI's progress bar) expect, and each
+  // fraction once however many of the tasks that thread runs.
   const std::thread::id caller = std::this_thread::get_id();
+  double reported = 0.0; // the calling thread's alone
+  auto report = [&](double fraction)
+  {
+    if (std::this_thread::get_id() == caller && fraction > reported)
+    {
+      reported = fraction;
+      progress(fraction);
+    }
+  };
   this->For(threads,
     [&](std::size_t, std::size_t)
     {
-      vertices.Work(
-        [&](std::size_t begin, std::size_t end) { this->SetUpVertices(f, begin, end); });
-      vertices.Await();
-      // Progress only from the calling thread: observers (a GUI's progress bar) expect it there.
-      const bool onCaller = std::this_thread::get_id() == caller;
-      if (onCaller)
+      try
       {
-        progress(0.2);
-      }
-      chunks.Work([&](std::size_t begin, std::size_t end) { this->BinTriangles(f, begin, end); });
-      chunks.Await();
-      if (onCaller)
-      {
-        progress(0.3);
-      }
-      // Each band is scan-converted and shaded by one task: shading needs only its own band's
-      // visibility buffer. The split between the two is each band's own time, summed.
-      std::unique_ptr<Scratch> scratch = this->AcquireScratch();
-      bands.Work(
-        [&](std::size_t begin, std::size_t end)
-        {
-          for (std::size_t band = begin; band < end; ++band)
+        vertices.Work(
+          failed, [&](std::size_t begin, std::size_t end) { this->SetUpVertices(f, begin, end); });
+        vertices.Await(failed);
+        report(0.2);
+        chunks.Work(
+          failed, [&](std::size_t begin, std::size_t end) { this->BinTriangles(f, begin, end); });
+        chunks.Await(failed);
+        report(0.3);
+        // Each band is scan-converted and shaded by one task: shading needs only its own band's
+        // visibility buffer. The split between the two is each band's own time, summed.
+        std::unique_ptr<Scratch> scratch = this->AcquireScratch();
+        bands.Work(failed,
+          [&](std::size_t begin, std::size_t end)
           {
-            const Clock::time_point bandStart = Clock::now();
-            skippedPerBand[band] = this->RasterizeBand(f, *scratch, int(band));
-            const Clock::time_point bandRasterized = Clock::now();
-            shadedPerBand[band] = this->ShadeBand(f, *scratch, int(band));
-            rasterMsPerBand[band] = Milliseconds(bandStart, bandRasterized);
-            shadingMsPerBand[band] = Milliseconds(bandRasterized, Clock::now());
-          }
-        });
-      this->ReleaseScratch(std::move(scratch));
+            for (std::size_t band = begin; band < end; ++band)
+            {
+              const Clock::time_point bandStart = Clock::now();
+              skippedPerBand[band] = this->RasterizeBand(f, *scratch, int(band));
+              const Clock::time_point bandRasterized = Clock::now();
+              shadedPerBand[band] = this->ShadeBand(f, *scratch, int(band));
+              rasterMsPerBand[band] = Milliseconds(bandStart, bandRasterized);
+              shadingMsPerBand[band] = Milliseconds(bandRasterized, Clock::now());
+            }
+          });
+        this->ReleaseScratch(std::move(scratch));
+      }
+      catch (...)
+      {
+        std::lock_guard<std::mutex> lock(failureMutex);
+        if (!failure)
+        {
+          failure = std::current_exception();
+        }
+        failed.store(true, std::memory_order_release);
+      }
     });
+  if (failure)
+  {
+    std::rethrow_exception(failure);
+  }
   // A stage without units ended where the one before it did.
   const Clock::time_point setUp = vertices.Units ? vertices.Finished : start;
   const Clock::time_point binned = chunks.Units ? chunks.Finished : setUp;

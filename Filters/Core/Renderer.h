@@ -68,9 +68,10 @@ struct RenderSettings
   float Background = 0.0f;
   bool TwoSidedLighting = true; // VTK's default: back-facing triangles are lit from behind
   bool BackfaceCulling = false;
-  /// Called on the thread that called Render with the fraction done (0..1], e.g. to move a
-  /// progress bar: 1 when the frame is done, and 0.2 and 0.3 after set-up and binning when the
-  /// calling thread takes part in the frame's parallel For (as with one thread); may be empty.
+  /// Called on the thread that called Render with the fraction done (0..1], increasing, e.g. to
+  /// move a progress bar: 1 when the frame is done, and 0.2 and 0.3 after set-up and binning
+  /// when the calling thread takes part in the frame's parallel For (as with one thread); may be
+  /// empty. An exception it throws ends the frame and reaches Render's caller.
   std::function<void(double)> Progress;
   /// Tests only: shade with the general kernel instead of the one specialised for the scene
   /// (the two give bit-identical images).

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstring>
 #include <random>
+#include <stdexcept>
 #include <thread>
 
 using namespace scanshade;
@@ -265,56 +266,87 @@ int main()
     }
   }
 
-  // Determinism: the frame's stages are claimed unit by unit by whichever task comes first.
-  // Sequential; two threads, one of them starting late, so that the other claims the first
-  // units of each stage (and, the other way round, the late one the rest); and three threads
-  // give bit-identical images.
+  // Determinism: a frame's stages are shared out by claims, so which thread does which unit
+  // changes from run to run. A mesh of three chunks (38,400 triangles) in an image of 22 bands,
+  // rendered by one thread, by two threads starting together, by two of which one starts 0.2 ms
+  // late (each way round), and by three, in every mode: bit-identical images.
   {
-    settings.Mode = ShadingMode::Phong;
-    FrameBuffer sequential, staggered, threaded;
-    renderer.Render(scene, settings, sequential);
-    for (int late : { 0, 1 })
+    const TriangleMesh big = coretest::UvSphere(120, 160);
+    Scene large = scene;
+    large.Mesh = &big;
+    RenderSettings tall = settings;
+    tall.Width = 320;
+    tall.Height = 700;
+    auto threadsFor = [](std::size_t threadCount, int late)
     {
-      Renderer two;
-      two.SetParallelFor(
-        [late](std::size_t count, const std::function<void(std::size_t, std::size_t)>& body)
-        {
-          std::vector<std::thread> threads;
-          for (std::size_t t = 0; t < 2; ++t)
-            threads.emplace_back(
-              [&, t]()
-              {
-                if (int(t) == late)
-                  std::this_thread::sleep_for(std::chrono::milliseconds(2));
-                for (std::size_t k = t; k < count; k += 2)
-                  body(k, k + 1);
-              });
-          for (auto& thread : threads)
-            thread.join();
-        },
-        2);
-      two.Render(scene, settings, staggered);
-      CHECK(SameBits(sequential, staggered));
-    }
-    Renderer three;
-    three.SetParallelFor(
-      [](std::size_t count, const std::function<void(std::size_t, std::size_t)>& body)
+      return [threadCount, late](
+               std::size_t count, const std::function<void(std::size_t, std::size_t)>& body)
       {
         std::vector<std::thread> threads;
-        for (std::size_t t = 0; t < 3; ++t)
+        for (std::size_t t = 0; t < threadCount; ++t)
           threads.emplace_back(
             [&, t]()
             {
-              for (std::size_t k = t; k < count; k += 3)
+              if (int(t) == late)
+                std::this_thread::sleep_for(std::chrono::microseconds(200));
+              for (std::size_t k = t; k < count; k += threadCount)
                 body(k, k + 1);
             });
         for (auto& thread : threads)
           thread.join();
+      };
+    };
+    for (ShadingMode mode : { ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong })
+    {
+      tall.Mode = mode;
+      FrameBuffer sequential;
+      Renderer one;
+      one.Render(large, tall, sequential);
+      CHECK(AllFinite(sequential));
+      for (const auto& [threadCount, late] :
+        { std::pair<std::size_t, int>{ 2, -1 }, { 2, 0 }, { 2, 1 }, { 3, -1 } })
+      {
+        Renderer several;
+        several.SetParallelFor(threadsFor(threadCount, late), int(threadCount));
+        FrameBuffer threaded;
+        several.Render(large, tall, threaded);
+        CHECK(SameBits(sequential, threaded));
+      }
+    }
+
+    // An exception in one task (here the progress callback, between stages on the calling
+    // thread) reaches the caller once the other task is done, and the renderer renders the
+    // next frame right.
+    Renderer two;
+    two.SetParallelFor(
+      [](std::size_t count, const std::function<void(std::size_t, std::size_t)>& body)
+      {
+        std::thread other([&]() { body(1, count); });
+        body(0, 1);
+        other.join();
       },
-      3);
-    three.Render(scene, settings, threaded);
-    CHECK(SameBits(sequential, threaded));
-    CHECK(AllFinite(sequential));
+      2);
+    RenderSettings throwing = tall;
+    throwing.Progress = [](double fraction)
+    {
+      if (fraction < 1.0)
+        throw std::runtime_error("stop");
+    };
+    FrameBuffer frame;
+    bool threw = false;
+    try
+    {
+      two.Render(large, throwing, frame);
+    }
+    catch (const std::runtime_error&)
+    {
+      threw = true;
+    }
+    CHECK(threw);
+    FrameBuffer expected;
+    Renderer().Render(large, tall, expected);
+    two.Render(large, tall, frame);
+    CHECK(SameBits(expected, frame));
   }
 
   // The renderer's batched scan conversion covers exactly the pixels ScanTriangle covers:
