@@ -29,6 +29,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -653,6 +654,12 @@ bool PrepareArray(
 
 } // namespace
 
+vtkMTimeType RenderBridge::KeptArraysTime() const
+{
+  return std::max(
+    { this->KeptIntensity->GetMTime(), this->KeptDepth->GetMTime(), this->KeptMask->GetMTime() });
+}
+
 bool RenderBridge::Render(
   Scene scene, const RenderSettings& settings, int threads, vtkImageData* image, std::string& error)
 {
@@ -688,9 +695,7 @@ bool RenderBridge::Render(
   // The renderer leaves the last frame's background where it is only if the arrays still hold
   // that frame: the same arrays, not modified since (VTK's rule: whoever writes an array calls
   // Modified()). New arrays may reuse the old ones' addresses, so the frame forgets either way.
-  if (!kept || this->KeptIntensity->GetMTime() != this->KeptIntensityTime ||
-    this->KeptDepth->GetMTime() != this->KeptDepthTime ||
-    this->KeptMask->GetMTime() != this->KeptMaskTime)
+  if (!kept || this->KeptArraysTime() != this->KeptTime)
   {
     this->Frame.ForgetContents();
   }
@@ -736,9 +741,7 @@ bool RenderBridge::Render(
     array->Modified();
     image->GetPointData()->AddArray(array); // replaces an array of the same name
   }
-  this->KeptIntensityTime = this->KeptIntensity->GetMTime();
-  this->KeptDepthTime = this->KeptDepth->GetMTime();
-  this->KeptMaskTime = this->KeptMask->GetMTime();
+  this->KeptTime = this->KeptArraysTime();
   image->GetPointData()->SetActiveScalars("Intensity");
   return true;
 }

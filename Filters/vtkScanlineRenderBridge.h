@@ -153,10 +153,10 @@ private:
   vtkSmartPointer<vtkFloatArray> KeptIntensity;
   vtkSmartPointer<vtkFloatArray> KeptDepth;
   vtkSmartPointer<vtkUnsignedCharArray> KeptMask;
-  // Their modification times when the last frame was written into them.
-  vtkMTimeType KeptIntensityTime = 0;
-  vtkMTimeType KeptDepthTime = 0;
-  vtkMTimeType KeptMaskTime = 0;
+  // The latest of their modification times when the last frame was written into them: VTK's
+  // times only grow, so writing any of them since (and calling Modified()) changes it.
+  vtkMTimeType KeptTime = 0;
+  vtkMTimeType KeptArraysTime() const;
 };
 
 } // namespace scanshade

@@ -15,6 +15,7 @@
 #include <limits>
 #include <mutex>
 #include <thread>
+#include <utility>
 
 namespace scanshade
 {
@@ -113,6 +114,13 @@ struct Renderer::Frame
   std::size_t Chunks;
   bool Bump; // a height map to perturb normals with, texture coordinates, a non-zero scale
   bool OutputHoldsLastFrame; // the output is this renderer's last frame, untouched since
+
+  // The rows [first, second) of a band.
+  std::pair<int, int> BandRows(int band) const
+  {
+    const int rowBegin = band << this->BandShift;
+    return { rowBegin, std::min(this->Settings->Height, rowBegin + (1 << this->BandShift)) };
+  }
 
   // The unit vector towards the viewer from eye-relative point p.
   glm::vec3 ViewVector(const glm::vec3& p) const
@@ -309,19 +317,16 @@ bool Renderer::Render(
   this->CoveredLast.resize(settings.Height);
 
   RenderStats local;
-  auto progress = [&settings](double fraction)
-  {
-    if (settings.Progress)
-    {
-      settings.Progress(fraction);
-    }
-  };
   this->PrepareVertices(f);
   this->PrepareBins(f);
-  std::vector<std::size_t> skippedPerBand(f.Bands, 0);
-  std::vector<std::size_t> shadedPerBand(f.Bands, 0);
-  std::vector<double> rasterMsPerBand(f.Bands, 0.0);
-  std::vector<double> shadingMsPerBand(f.Bands, 0.0);
+  struct BandOutcome
+  {
+    std::size_t Skipped = 0; // back faces skipped as hidden
+    std::size_t Shaded = 0;  // pixels
+    double RasterMs = 0.0;
+    double ShadingMs = 0.0;
+  };
+  std::vector<BandOutcome> outcomes(f.Bands);
   // One parallel For a frame, not one per stage: VTK 9.2's STDThread backend starts a thread
   // pool for every For (about 0.2 ms with two threads here). Each task claims vertex blocks,
   // then chunks of the input to bin, then bands to scan-convert and shade, in turn; between
@@ -345,10 +350,10 @@ bool Renderer::Render(
   double reported = 0.0; // the calling thread's alone
   auto report = [&](double fraction)
   {
-    if (std::this_thread::get_id() == caller && fraction > reported)
+    if (settings.Progress && std::this_thread::get_id() == caller && fraction > reported)
     {
       reported = fraction;
-      progress(fraction);
+      settings.Progress(fraction);
     }
   };
   this->For(threads,
@@ -372,12 +377,13 @@ bool Renderer::Render(
           {
             for (std::size_t band = begin; band < end; ++band)
             {
+              BandOutcome& outcome = outcomes[band];
               const Clock::time_point bandStart = Clock::now();
-              skippedPerBand[band] = this->RasterizeBand(f, *scratch, int(band));
+              outcome.Skipped = this->RasterizeBand(f, *scratch, int(band));
               const Clock::time_point bandRasterized = Clock::now();
-              shadedPerBand[band] = this->ShadeBand(f, *scratch, int(band));
-              rasterMsPerBand[band] = Milliseconds(bandStart, bandRasterized);
-              shadingMsPerBand[band] = Milliseconds(bandRasterized, Clock::now());
+              outcome.Shaded = this->ShadeBand(f, *scratch, int(band));
+              outcome.RasterMs = Milliseconds(bandStart, bandRasterized);
+              outcome.ShadingMs = Milliseconds(bandRasterized, Clock::now());
             }
           });
         this->ReleaseScratch(std::move(scratch));
@@ -399,7 +405,7 @@ bool Renderer::Render(
   // A stage without units ended where the one before it did.
   const Clock::time_point setUp = vertices.Units ? vertices.Finished : start;
   const Clock::time_point binned = chunks.Units ? chunks.Finished : setUp;
-  progress(1.0);
+  report(1.0);
   const Clock::time_point shaded = Clock::now();
   static std::atomic<std::uint64_t> stamps{ 0 };
   this->LastStamp = frame.RenderStamp = ++stamps;
@@ -411,13 +417,14 @@ bool Renderer::Render(
   if (stats)
   {
     local.Triangles = mesh.Triangles.size();
-    for (std::size_t count : shadedPerBand)
+    // The pass's wall time is split as the bands' own times split.
+    double rasterMs = 0.0, shadingMs = 0.0;
+    for (const BandOutcome& outcome : outcomes)
     {
-      local.PixelsShaded += count;
-    }
-    for (std::size_t count : skippedPerBand)
-    {
-      local.BackFacesSkipped += count;
+      local.PixelsShaded += outcome.Shaded;
+      local.BackFacesSkipped += outcome.Skipped;
+      rasterMs += outcome.RasterMs;
+      shadingMs += outcome.ShadingMs;
     }
     for (std::size_t clipped : this->ChunkClipped)
     {
@@ -426,13 +433,6 @@ bool Renderer::Render(
     local.Threads = this->Threads;
     local.SetupMs = Milliseconds(start, setUp);
     local.BinningMs = Milliseconds(setUp, binned);
-    // The pass's wall time, split as the bands' own times split.
-    double rasterMs = 0.0, shadingMs = 0.0;
-    for (std::size_t band = 0; band < std::size_t(f.Bands); ++band)
-    {
-      rasterMs += rasterMsPerBand[band];
-      shadingMs += shadingMsPerBand[band];
-    }
     const double passMs = Milliseconds(binned, shaded);
     const double rasterShare = rasterMs + shadingMs > 0.0 ? rasterMs / (rasterMs + shadingMs) : 0.5;
     local.RasterMs = passMs * rasterShare;
@@ -1252,8 +1252,8 @@ std::size_t Renderer::RasterizeBand(const Frame& f, Scratch& scratch, int band)
 {
   const int width = f.Settings->Width;
   const int height = f.Settings->Height;
-  const int rowBegin = band << f.BandShift;
-  const int rowEnd = std::min(height, rowBegin + (1 << f.BandShift));
+  const std::pair<int, int> rows = f.BandRows(band);
+  const int rowBegin = rows.first, rowEnd = rows.second;
   // Only the keys the last frame touched are cleared: a pixel whose key stays -inf is
   // background, whatever its stale triangle and weights say.
   const bool keepBackground = f.OutputHoldsLastFrame;
@@ -1931,8 +1931,8 @@ void Renderer::LightVertices(const Frame& f, Scratch& scratch, std::size_t begin
 std::size_t Renderer::ShadeBand(const Frame& f, Scratch& scratch, int band)
 {
   const int width = f.Settings->Width;
-  const int rowBegin = band << f.BandShift;
-  const int rowEnd = std::min(f.Settings->Height, rowBegin + (1 << f.BandShift));
+  const std::pair<int, int> rows = f.BandRows(band);
+  const int rowBegin = rows.first, rowEnd = rows.second;
   PixelBatch& batch = scratch.Batch;
   batch.Reserve(std::size_t(width));
   batch.ParallelView = f.ParallelViewVector;

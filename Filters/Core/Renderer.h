@@ -2,13 +2,13 @@
 // FrameBuffer. The only render path: the VTK mapper, the image filter, the ParaView
 // representation and the command line all call Renderer::Render.
 //
-// Stages, each timed (3 and 4 run as one parallel pass, whose time is split as the bands' own
-// times for the two split):
+// Stages, each timed, all in one parallel For whose tasks claim each stage's units in turn (3
+// and 4 run together per band; their time is split as the bands' own times for the two split):
 //  1. setup     per vertex: clip and window coordinates (double), nearness key, eye-relative
 //               position, world normal (Gouraud, Phong), in one record for scan conversion and
 //               one for shading set-up; Gouraud lights each shared vertex once, in batches.
 //  2. binning   triangles sorted into horizontal bands of rows by their y-range, in input order,
-//               unclipped back faces into bins of their own.
+//               unclipped back faces into bins of their own, as records for the hidden test.
 //  3. raster    per band: triangles set up 64 at a time (the set-up chains overlap), then each
 //               one's edges walked scanline by scanline; along each span the nearness key and
 //               the two barycentric weights are interpolated (span start + k * step) and the
