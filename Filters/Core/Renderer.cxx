@@ -174,30 +174,57 @@ namespace
 // One stage of a frame over units that the tasks of the frame's one parallel For claim in
 // runs: a quarter of a thread's share, as vtkSMPTools' default grain would make them (fewer
 // claims, and neighbouring bands, which share triangles and vertices, mostly on one thread).
+// A stage whose units differ in cost (bands: a sphere covers ten of 1080p's 17, and the middle
+// ones most) is given their estimated costs instead, and each claim then takes the next units
+// worth a 1/(2 threads) share of what is left, at least one: large runs first and single units
+// at the end, so that the tasks finish closer together than runs of two bands let them.
 struct Stage
 {
   std::size_t Units;
+  std::size_t Threads;
   std::size_t Run;
+  std::vector<std::size_t> CostBefore; // CostBefore[u]: units [0, u); empty: even runs
   std::atomic<std::size_t> Next{ 0 };
   alignas(64) std::atomic<std::size_t> Done{ 0 }; // apart from Next: no false sharing
   Clock::time_point Finished;
   Stage(std::size_t units, std::size_t threads)
     : Units(units)
-    , Run(std::max<std::size_t>(1, units / (4 * threads)))
+    , Threads(std::max<std::size_t>(1, threads))
+    , Run(std::max<std::size_t>(1, units / (4 * this->Threads)))
   {
+  }
+  // The end of the run a claim at begin takes.
+  std::size_t RunEnd(std::size_t begin) const
+  {
+    if (this->CostBefore.empty())
+    {
+      return std::min(this->Units, begin + this->Run);
+    }
+    const std::size_t share =
+      (this->CostBefore[this->Units] - this->CostBefore[begin]) / (2 * this->Threads);
+    std::size_t end = begin + 1;
+    while (end < this->Units && this->CostBefore[end] - this->CostBefore[begin] < share)
+    {
+      ++end;
+    }
+    return end;
   }
   // Runs body(begin, end) on runs of units until none is left, or until a task failed.
   template <class Body>
   void Work(const std::atomic<bool>& failed, Body&& body)
   {
+    std::size_t begin = this->Next.load(std::memory_order_relaxed);
     while (!failed.load(std::memory_order_relaxed))
     {
-      const std::size_t begin = this->Next.fetch_add(this->Run, std::memory_order_relaxed);
       if (begin >= this->Units)
       {
         return;
       }
-      const std::size_t end = std::min(this->Units, begin + this->Run);
+      const std::size_t end = this->RunEnd(begin);
+      if (!this->Next.compare_exchange_weak(begin, end, std::memory_order_relaxed))
+      {
+        continue; // begin now holds the next unclaimed unit
+      }
       body(begin, end);
       // Read before the run is counted: a later stage, which starts only once it is, then
       // always ends later.
@@ -207,6 +234,7 @@ struct Stage
       {
         this->Finished = now;
       }
+      begin = this->Next.load(std::memory_order_relaxed);
     }
   }
   // Waits until every unit is done, or a task failed: only runs some running task claimed can
@@ -339,6 +367,7 @@ bool Renderer::Render(
   Stage vertices(mesh.Points.size(), threads);
   Stage chunks(f.Chunks, threads);
   Stage bands(std::size_t(f.Bands), threads);
+  std::once_flag bandsCosted; // the bins' sizes are known only once binning is done
   // An exception in a task ends the frame: the others stop claiming and waiting, and the first
   // exception is rethrown here once the For is over (the frame buffer's stamp is already clear).
   std::atomic<bool> failed{ false };
@@ -369,6 +398,7 @@ bool Renderer::Render(
           failed, [&](std::size_t begin, std::size_t end) { this->BinTriangles(f, begin, end); });
         chunks.Await(failed);
         report(0.3);
+        std::call_once(bandsCosted, [&]() { bands.CostBefore = this->BandCosts(f); });
         // Each band is scan-converted and shaded by one task: shading needs only its own band's
         // visibility buffer. The split between the two is each band's own time, summed.
         std::unique_ptr<Scratch> scratch = this->AcquireScratch();
@@ -591,6 +621,31 @@ void Renderer::PrepareBins(const Frame& f)
   };
   reset(this->Bins);
   reset(this->BackBins);
+}
+
+std::vector<std::size_t> Renderer::BandCosts(const Frame& f) const
+{
+  // Relative costs, roughly as the stage times split at 79k triangles, 1920x1080, Phong: a front
+  // face binned to a band costs about as much to scan-convert and set up as 8 pixels cost to
+  // shade, a back face (mostly skipped as hidden) a quarter of that. The pixels are those the
+  // band's rows spanned in the last frame (none after a resize), a guess that is right for a scene
+  // redrawn, and only the schedule depends on it, never the image.
+  std::vector<std::size_t> before(std::size_t(f.Bands) + 1, 0);
+  for (int band = 0; band < f.Bands; ++band)
+  {
+    std::size_t cost = 64; // clearing the rows and merging the bins
+    for (std::size_t chunk = 0; chunk < f.Chunks; ++chunk)
+    {
+      cost += 8 * this->Bins[chunk][band].size() + 2 * this->BackBins[chunk][band].size();
+    }
+    const std::pair<int, int> rows = f.BandRows(band);
+    for (int row = rows.first; row < rows.second; ++row)
+    {
+      cost += std::size_t(std::max(0, this->RowLast[row] - this->RowFirst[row]));
+    }
+    before[std::size_t(band) + 1] = before[std::size_t(band)] + cost;
+  }
+  return before;
 }
 
 void Renderer::BinTriangles(const Frame& f, std::size_t chunkBegin, std::size_t chunkEnd)

@@ -165,6 +165,8 @@ private:
   void LightVertices(const Frame& f, Scratch& scratch, std::size_t begin, std::size_t end);
   void PrepareBins(const Frame& f);
   void BinTriangles(const Frame& f, std::size_t chunkBegin, std::size_t chunkEnd);
+  /// Each band's estimated cost to scan-convert and shade, summed: entry b is bands [0, b).
+  std::vector<std::size_t> BandCosts(const Frame& f) const;
   // Returns the back faces it skipped as hidden.
   std::size_t RasterizeBand(const Frame& f, Scratch& scratch, int band);
   std::size_t ShadeBand(const Frame& f, Scratch& scratch, int band);
