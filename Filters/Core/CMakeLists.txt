@@ -13,3 +13,10 @@ target_include_directories(ScanShadeCore PUBLIC
   "$<BUILD_INTERFACE:${GLM_INCLUDE_DIR}>")
 target_compile_features(ScanShadeCore PUBLIC cxx_std_17)
 target_compile_options(ScanShadeCore PRIVATE -Wall -Wextra)
+# GCC's code sinking moves the positional light's division into the branch that uses the
+# quotient; the AVX2 build of the lighting loops (Renderer.cxx) then has control flow the
+# vectoriser will not convert, and stays scalar, 30% slower than SSE2. The SSE2 build converts
+# it either way. Sinking only moves code: no result changes.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(ScanShadeCore PRIVATE -fno-tree-sink)
+endif()

@@ -100,7 +100,8 @@ public:
   /// arguments that equal the light's kind and whether the scene has highlights: the way from
   /// run-time flags to a LightTerm whose unused terms vanish at compile time.
   template <class Body>
-  decltype(auto) DispatchLight(const PreparedLight& light, Body&& body) const
+  SCANSHADE_ALWAYS_INLINE decltype(auto) DispatchLight(
+    const PreparedLight& light, Body&& body) const
   {
     using Yes = std::true_type;
     using No = std::false_type;
