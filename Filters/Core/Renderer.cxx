@@ -1260,6 +1260,8 @@ struct TriangleSetup
     float Intensity; // flat
   };
 };
+// How many pixels ahead shading asks for a pixel's set-up (16 and 32 measured alike).
+constexpr std::size_t kSetUpsAhead = 16;
 // Bump mapping's part of a set-up, in an array of its own that only bump-mapped frames fill.
 struct BumpSetup
 {
@@ -1454,6 +1456,7 @@ struct Renderer::Kernels
     const Frame* F;
     const TriangleMesh* Mesh;
     const std::uint32_t* Triangles; // the band's triangle list, which pixels index
+    std::size_t Listed;             // its length
     TriangleSetup* SetUps;          // one per entry of the list
     BumpSetup* BumpSetUps;          // one per entry when bump mapping, else null
     PixelBatch* Batch;
@@ -1745,6 +1748,7 @@ struct Renderer::Kernels
     const std::uint32_t* const pixelTriangles = r.PixelTriangle.data();
     const glm::vec2* const pixelWeights = r.PixelWeights.data();
     const TriangleSetup* const setUps = c.SetUps;
+    const std::size_t listed = c.Listed;
     float* const intensityOut = c.Intensity;
     float* const depthOut = c.Depth;
     std::uint8_t* const maskOut = c.Mask;
@@ -1771,8 +1775,20 @@ struct Renderer::Kernels
       FillBackground(c, rowOffset + std::min(coveredLast, std::max(last, coveredFirst)),
         rowOffset + coveredLast);
       std::size_t gathered = 0;
-      for (std::size_t pixel = rowOffset + first; pixel < rowOffset + last; ++pixel)
+      const std::size_t rowEnd = rowOffset + last;
+      for (std::size_t pixel = rowOffset + first; pixel < rowEnd; ++pixel)
       {
+        // On a fine mesh nearly every pixel shows a triangle of its own, whose set-up is seldom
+        // in cache: ask for the one a few pixels ahead (a stale entry of a background pixel may
+        // lie past the list; it asks for the first instead).
+        const std::uint32_t ahead =
+          pixelTriangles[std::min(pixel + kSetUpsAhead, rowEnd - 1)] & kIdBits;
+        const char* const aheadSetUp =
+          reinterpret_cast<const char*>(setUps + (ahead < listed ? ahead : 0));
+#if defined(__GNUC__) || defined(__clang__)
+        __builtin_prefetch(aheadSetUp);
+        __builtin_prefetch(aheadSetUp + sizeof(TriangleSetup) - 1); // it may straddle two lines
+#endif
         const float key = keys[pixel];
         if (key == -std::numeric_limits<float>::infinity())
         {
@@ -2044,9 +2060,9 @@ std::size_t Renderer::ShadeBand(const Frame& f, Scratch& scratch, int band)
   {
     scratch.BumpSetUps.resize(triangles.size());
   }
-  const Kernels::Context context{ this, &f, f.Input->Mesh, triangles.data(), scratch.SetUps.data(),
-    f.Bump ? scratch.BumpSetUps.data() : nullptr, &batch, f.Output->IntensityData(),
-    f.Output->DepthData(), f.Output->MaskData(), f.Settings->Background,
+  const Kernels::Context context{ this, &f, f.Input->Mesh, triangles.data(), triangles.size(),
+    scratch.SetUps.data(), f.Bump ? scratch.BumpSetUps.data() : nullptr, &batch,
+    f.Output->IntensityData(), f.Output->DepthData(), f.Output->MaskData(), f.Settings->Background,
     f.Settings->ClampIntensity };
   Kernels::SetUpShown(context, rowBegin, rowEnd, triangles.size(), scratch.Shown);
   const Kernels::RowShader shader = Kernels::Choose(f, f.Settings->GeneralKernel, nullptr);
