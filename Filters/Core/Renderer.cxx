@@ -1469,7 +1469,10 @@ struct Renderer::Kernels
 
   // stored: the visibility-buffer entry, whose flag bits say whether the triangle was clipped
   // and, if not, whether it faces away in the image.
-  static void SetUp(const Context& c, std::uint32_t stored, TriangleSetup& s)
+  // Flat: the facet is not lit here but queued in the batch (entry, centroid, facet), which
+  // SetUpShown lights in vectorised runs: one evaluation per triangle is all flat shading's
+  // lighting, and scalar it was a tenth of a 79k-triangle frame.
+  static void SetUp(const Context& c, std::uint32_t stored, TriangleSetup& s, std::size_t& queued)
   {
     const Frame& f = *c.F;
     const std::uint32_t entry = stored & kIdBits;
@@ -1528,7 +1531,17 @@ struct Renderer::Kernels
           facet = BumpNormal(*f.Input->Bump, bump.Tangents, f.Input->BumpScale, uv, facet);
         }
         facet *= sign;
-        s.Intensity = f.Shade(centroid, facet);
+        {
+          PixelBatch& b = *c.Batch;
+          const std::size_t k = queued++;
+          b.Pixel[k] = entry;
+          b.Nx[k] = facet.x;
+          b.Ny[k] = facet.y;
+          b.Nz[k] = facet.z;
+          b.Px[k] = centroid.x;
+          b.Py[k] = centroid.y;
+          b.Pz[k] = centroid.z;
+        }
         break;
       case ShadingMode::Gouraud:
       {
@@ -1575,7 +1588,7 @@ struct Renderer::Kernels
   // AVX2 in LightBatchAvx2); lanes compute exactly what a scalar evaluation would, so images do
   // not depend on it. All of it is inlined into LightBatch's two builds.
   // Restrict-qualified parameters, not locals: GCC proves the arrays disjoint only so.
-  template <bool ParallelView, bool Specular>
+  template <bool ParallelView, bool Specular, bool UnitNormals>
   SCANSHADE_ALWAYS_INLINE static void NormaliseBatch(std::size_t count, float* __restrict nx,
     float* __restrict ny, float* __restrict nz, const float* __restrict px,
     const float* __restrict py, const float* __restrict pz, float* __restrict vx,
@@ -1583,10 +1596,14 @@ struct Renderer::Kernels
   {
     for (std::size_t k = 0; k < count; ++k) // [vectorised]: Core.Vectorisation checks it
     {
-      const float inverseLength = 1.0f / std::sqrt((nx[k] * nx[k] + ny[k] * ny[k]) + nz[k] * nz[k]);
-      nx[k] *= inverseLength;
-      ny[k] *= inverseLength;
-      nz[k] *= inverseLength;
+      if constexpr (!UnitNormals)
+      {
+        const float inverseLength =
+          1.0f / std::sqrt((nx[k] * nx[k] + ny[k] * ny[k]) + nz[k] * nz[k]);
+        nx[k] *= inverseLength;
+        ny[k] *= inverseLength;
+        nz[k] *= inverseLength;
+      }
       // Under parallel projection the view vector is constant; without highlights unused.
       if constexpr (!ParallelView && Specular)
       {
@@ -1598,10 +1615,10 @@ struct Renderer::Kernels
     }
   }
 
-  template <bool ParallelView, bool Specular>
+  template <bool ParallelView, bool Specular, bool UnitNormals>
   SCANSHADE_ALWAYS_INLINE static void NormaliseBatch(PixelBatch& b, std::size_t count)
   {
-    NormaliseBatch<ParallelView, Specular>(
+    NormaliseBatch<ParallelView, Specular, UnitNormals>(
       count, b.Nx, b.Ny, b.Nz, b.Px, b.Py, b.Pz, b.Vx, b.Vy, b.Vz, b.ParallelView);
   }
 
@@ -1633,14 +1650,14 @@ struct Renderer::Kernels
     }
   }
 
-  template <bool ParallelView, Lighting Light, bool Specular>
+  template <bool ParallelView, Lighting Light, bool Specular, bool UnitNormals>
   SCANSHADE_ALWAYS_INLINE static void LightBatchBody(
     const IlluminationModel& model, PixelBatch& b, std::size_t count)
   {
     std::fill(b.Value, b.Value + count, model.GetAmbient());
     if (Light == Lighting::General)
     {
-      NormaliseBatch<ParallelView, true>(b, count);
+      NormaliseBatch<ParallelView, true, UnitNormals>(b, count);
       for (const auto& light : model.GetLights())
       {
         model.DispatchLight(light,
@@ -1652,17 +1669,17 @@ struct Renderer::Kernels
       }
       return;
     }
-    NormaliseBatch<ParallelView, Specular>(b, count);
+    NormaliseBatch<ParallelView, Specular, UnitNormals>(b, count);
     constexpr bool positional = Light != Lighting::Directional;
     constexpr bool attenuated = Light == Lighting::Attenuated;
     AddLight<ParallelView, positional, attenuated, false, Specular>(
       model, model.GetLights().front(), b, count);
   }
 
-  template <bool ParallelView, Lighting Light, bool Specular>
+  template <bool ParallelView, Lighting Light, bool Specular, bool UnitNormals>
   static void LightBatchPortable(const IlluminationModel& model, PixelBatch& b, std::size_t count)
   {
-    LightBatchBody<ParallelView, Light, Specular>(model, b, count);
+    LightBatchBody<ParallelView, Light, Specular, UnitNormals>(model, b, count);
   }
 
 #if SCANSHADE_AVX2_KERNELS
@@ -1671,26 +1688,27 @@ struct Renderer::Kernels
   // still forbids fused multiply-adds, and AVX2's +, *, /, sqrt, comparisons and conversions
   // round each lane as SSE2's do (Core.KernelEquivalence and the determinism tests run on
   // whichever this machine has; 1920x1080 images of 12 scenes compared equal bit for bit).
-  template <bool ParallelView, Lighting Light, bool Specular>
+  template <bool ParallelView, Lighting Light, bool Specular, bool UnitNormals>
   __attribute__((target("avx2"))) static void LightBatchAvx2(
     const IlluminationModel& model, PixelBatch& b, std::size_t count)
   {
-    LightBatchBody<ParallelView, Light, Specular>(model, b, count);
+    LightBatchBody<ParallelView, Light, Specular, UnitNormals>(model, b, count);
   }
 #endif
 
-  template <bool ParallelView, Lighting Light, bool Specular>
+  // UnitNormals: the batch's normals are unit already and kept as they are (flat facets).
+  template <bool ParallelView, Lighting Light, bool Specular, bool UnitNormals = false>
   static void LightBatch(const IlluminationModel& model, PixelBatch& b, std::size_t count)
   {
 #if SCANSHADE_AVX2_KERNELS
     static const bool avx2 = __builtin_cpu_supports("avx2");
     if (avx2)
     {
-      LightBatchAvx2<ParallelView, Light, Specular>(model, b, count);
+      LightBatchAvx2<ParallelView, Light, Specular, UnitNormals>(model, b, count);
       return;
     }
 #endif
-    LightBatchPortable<ParallelView, Light, Specular>(model, b, count);
+    LightBatchPortable<ParallelView, Light, Specular, UnitNormals>(model, b, count);
   }
 
   // Every triangle that shows in rows [rowBegin, rowEnd) set up before any pixel is shaded, in
@@ -1721,14 +1739,45 @@ struct Renderer::Kernels
         }
       }
     }
+    std::size_t queued = 0; // flat facets waiting in the batch to be lit
+    const std::size_t capacity = c.Batch->Pixel.size();
     for (std::size_t entry = 0; entry < listed; ++entry)
     {
       if (marks[entry])
       {
         const std::uint32_t flags = std::uint32_t(marks[entry] & 6u) << 29;
-        SetUp(c, std::uint32_t(entry) | flags, c.SetUps[entry]);
+        SetUp(c, std::uint32_t(entry) | flags, c.SetUps[entry], queued);
+        if (queued == capacity)
+        {
+          LightQueuedFacets(c, queued);
+        }
       }
     }
+    LightQueuedFacets(c, queued);
+  }
+
+  // The flat facets SetUp queued, lit as f.Shade(centroid, facet) would light them, bit for
+  // bit: the facet normal is unit already and is not normalised again.
+  static void LightQueuedFacets(const Context& c, std::size_t& queued)
+  {
+    if (queued == 0)
+    {
+      return;
+    }
+    PixelBatch& b = *c.Batch;
+    if (c.F->Input->View.Parallel)
+    {
+      LightBatch<true, Lighting::General, true, true>(c.F->Model, b, queued);
+    }
+    else
+    {
+      LightBatch<false, Lighting::General, true, true>(c.F->Model, b, queued);
+    }
+    for (std::size_t k = 0; k < queued; ++k)
+    {
+      c.SetUps[b.Pixel[k]].Intensity = b.Value[k];
+    }
+    queued = 0;
   }
 
   template <ShadingMode Mode, bool Perspective, bool PerspectiveWeights, bool ParallelView,

@@ -171,6 +171,69 @@ int main()
   }
   settings.Interpolate = Interpolation::PerspectiveCorrect;
 
+  // Flat: every pixel of a triangle holds the model's scalar Evaluate at its centroid with its
+  // facet normal, bit for bit, although the renderer lights the facets in vectorised batches
+  // (SSE2, or AVX2 where the CPU has it). Lights of every kind, with and without highlights.
+  {
+    TriangleMesh single;
+    single.Triangles = { { 0, 1, 2 } };
+    Light directional;
+    directional.direction = glm::normalize(glm::dvec3(0.3, -0.2, -1.0));
+    directional.intensity = 0.8;
+    Light attenuated = PointLight({ 0.4, 0.7, 1.3 });
+    attenuated.attenuation = Attenuation::Lecture(0.5);
+    Light spot = PointLight({ -0.2, 0.1, 2.0 });
+    spot.direction = glm::normalize(glm::dvec3(0.1, 0.0, -1.0));
+    spot.coneAngleDegrees = 60.0;
+    spot.spotExponent = 3.0;
+    const std::vector<std::vector<Light>> lightSets = { { PointLight({ 0.5, -0.4, 1.5 }) },
+      { directional }, { attenuated }, { spot }, { directional, attenuated, spot } };
+    Scene s = scene;
+    s.Mesh = &single;
+    s.View = LookAt({ 0.3, 0.2, 4.0 }, { 0, 0, 0 }, 40.0, 1.0, 0.5, 50.0);
+    RenderSettings flat = settings;
+    flat.Mode = ShadingMode::Flat;
+    flat.Width = flat.Height = 64;
+    flat.ClampIntensity = false;
+    std::mt19937 random(11);
+    std::uniform_real_distribution<double> coordinate(-0.9, 0.9);
+    int compared = 0;
+    for (int trial = 0; trial < 40; ++trial)
+    {
+      // Corners in the plane z = 0, counter-clockwise seen from the camera: the facet normal
+      // is (0, 0, 1) exactly.
+      glm::dvec3 a(coordinate(random), coordinate(random), 0.0);
+      glm::dvec3 b(coordinate(random), coordinate(random), 0.0);
+      const glm::dvec3 c(coordinate(random), coordinate(random), 0.0);
+      if ((b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y) < 0.0)
+      {
+        std::swap(a, b);
+      }
+      single.Points = { a, b, c };
+      s.Lights = lightSets[std::size_t(trial) % lightSets.size()];
+      s.Surface = trial % 3 == 2 ? coretest::MakeMaterial(0.1, 0.6, 0.0, 20.0) : Shiny();
+      FrameBuffer frame;
+      renderer.Render(s, flat, frame);
+      const glm::vec3 eyeA(a - s.View.Position), eyeB(b - s.View.Position),
+        eyeC(c - s.View.Position);
+      const glm::vec3 centroid = (eyeA + eyeB + eyeC) / 3.0f;
+      const float length =
+        std::sqrt((centroid.x * centroid.x + centroid.y * centroid.y) + centroid.z * centroid.z);
+      const glm::vec3 view = centroid * (-1.0f / length);
+      const float expected = IlluminationModel(s.Surface, s.Lights, s.View.Position)
+                               .Evaluate(centroid, glm::vec3(0.0f, 0.0f, 1.0f), view);
+      for (std::size_t p = 0; p < frame.Mask.size(); ++p)
+      {
+        if (frame.Mask[p])
+        {
+          CHECK(glm::floatBitsToUint(frame.Intensity[p]) == glm::floatBitsToUint(expected));
+          ++compared;
+        }
+      }
+    }
+    CHECK(compared > 1000);
+  }
+
   // Depth is the eye-space distance along the view direction: a plane facing the camera at
   // distance 5 reads 5 everywhere it covers; the background reads +inf.
   {
