@@ -11,6 +11,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstddef>
 #include <exception>
 #include <limits>
 #include <mutex>
@@ -406,6 +407,10 @@ bool Renderer::Render(
           failed, [&](std::size_t begin, std::size_t end) { this->BinTriangles(f, begin, end); });
         chunks.Await(failed);
         report(0.3);
+        if (failed.load(std::memory_order_acquire))
+        {
+          return; // Await gave up: binning may still be writing the bins BandCosts reads
+        }
         std::call_once(bandsCosted, [&]() { bands.CostBefore = this->BandCosts(f); });
         // Each band is scan-converted and shaded by one task: shading needs only its own band's
         // visibility buffer. The split between the two is each band's own time, summed.
@@ -1260,6 +1265,8 @@ struct TriangleSetup
     float Intensity; // flat
   };
 };
+static_assert(offsetof(TriangleSetup, Gouraud) + sizeof(TriangleSetup::GouraudPart) <= 32,
+  "flat and Gouraud read a set-up's first 32 bytes (the prefetch in ShadeRows)");
 // How many pixels ahead shading asks for a pixel's set-up (16 and 32 measured alike).
 constexpr std::size_t kSetUpsAhead = 16;
 // Bump mapping's part of a set-up, in an array of its own that only bump-mapped frames fill.
@@ -1268,9 +1275,10 @@ struct BumpSetup
   BumpFrame Tangents;     // P_u, P_v of the triangle
   glm::vec2 T0, T10, T20; // texture coordinates
 };
-// One row's covered Phong pixels, structure of arrays so that lighting them vectorises: their
-// indices, interpolated normals (made unit in place), eye-relative positions, view vectors
-// and intensities. Per thread; grows to the widest row and stays.
+// Points to light, structure of arrays so that lighting them vectorises: a row's covered Phong
+// pixels (interpolated normals, made unit in place), a block of vertices for Gouraud, or a
+// band's flat facets (unit normals, kept), with their indices, eye-relative positions, view
+// vectors and intensities. Per thread; grows to the widest row and stays.
 struct PixelBatch
 {
   std::vector<float> Storage;
@@ -1280,6 +1288,7 @@ struct PixelBatch
   float *Vx = nullptr, *Vy = nullptr, *Vz = nullptr;
   float* Value = nullptr;
   glm::vec3 ParallelView{ 0.0f };
+  bool Portable = false; // RenderSettings::PortableLighting
 
   void Reserve(std::size_t count)
   {
@@ -1582,8 +1591,8 @@ struct Renderer::Kernels
     std::fill(c.Mask + begin, c.Mask + end, std::uint8_t(0));
   }
 
-  // Phong's lighting over a row's covered pixels, gathered into the batch: normals made unit,
-  // view vectors, then each light's term added for all pixels at once. Every loop here is
+  // The lighting of a batch of points (PixelBatch): normals made unit unless they are already,
+  // view vectors, then each light's term added for all points at once. Every loop here is
   // branch-free over plain float arrays, so the compiler vectorises it (SSE2 by default, and
   // AVX2 in LightBatchAvx2); lanes compute exactly what a scalar evaluation would, so images do
   // not depend on it. All of it is inlined into LightBatch's two builds.
@@ -1657,7 +1666,7 @@ struct Renderer::Kernels
     std::fill(b.Value, b.Value + count, model.GetAmbient());
     if (Light == Lighting::General)
     {
-      NormaliseBatch<ParallelView, true, UnitNormals>(b, count);
+      NormaliseBatch<ParallelView, Specular, UnitNormals>(b, count);
       for (const auto& light : model.GetLights())
       {
         model.DispatchLight(light,
@@ -1686,8 +1695,8 @@ struct Renderer::Kernels
   // The same loops in 8 lanes on a CPU that has AVX2, chosen when the program runs, so that
   // the default build stays portable. Bit-identical to the SSE2 build: -ffp-contract=off
   // still forbids fused multiply-adds, and AVX2's +, *, /, sqrt, comparisons and conversions
-  // round each lane as SSE2's do (Core.KernelEquivalence and the determinism tests run on
-  // whichever this machine has; 1920x1080 images of 12 scenes compared equal bit for bit).
+  // round each lane as SSE2's do. Core.KernelEquivalence compares the two builds' images bit for
+  // bit (RenderSettings::PortableLighting), on a CPU that has AVX2.
   template <bool ParallelView, Lighting Light, bool Specular, bool UnitNormals>
   __attribute__((target("avx2"))) static void LightBatchAvx2(
     const IlluminationModel& model, PixelBatch& b, std::size_t count)
@@ -1696,13 +1705,20 @@ struct Renderer::Kernels
   }
 #endif
 
+#if SCANSHADE_AVX2_KERNELS
+  static bool HasAvx2()
+  {
+    static const bool avx2 = __builtin_cpu_supports("avx2");
+    return avx2;
+  }
+#endif
+
   // UnitNormals: the batch's normals are unit already and kept as they are (flat facets).
   template <bool ParallelView, Lighting Light, bool Specular, bool UnitNormals = false>
   static void LightBatch(const IlluminationModel& model, PixelBatch& b, std::size_t count)
   {
 #if SCANSHADE_AVX2_KERNELS
-    static const bool avx2 = __builtin_cpu_supports("avx2");
-    if (avx2)
+    if (HasAvx2() && !b.Portable)
     {
       LightBatchAvx2<ParallelView, Light, Specular, UnitNormals>(model, b, count);
       return;
@@ -1765,13 +1781,21 @@ struct Renderer::Kernels
       return;
     }
     PixelBatch& b = *c.Batch;
+    const IlluminationModel& model = c.F->Model;
+    // Without highlights no view vector is needed (the general lighting's Specular flag says
+    // only whether to make them; each light's term still follows the model).
+    const bool specular = model.UsesSpecular();
     if (c.F->Input->View.Parallel)
     {
-      LightBatch<true, Lighting::General, true, true>(c.F->Model, b, queued);
+      LightBatch<true, Lighting::General, true, true>(model, b, queued);
+    }
+    else if (specular)
+    {
+      LightBatch<false, Lighting::General, true, true>(model, b, queued);
     }
     else
     {
-      LightBatch<false, Lighting::General, true, true>(c.F->Model, b, queued);
+      LightBatch<false, Lighting::General, false, true>(model, b, queued);
     }
     for (std::size_t k = 0; k < queued; ++k)
     {
@@ -1835,8 +1859,18 @@ struct Renderer::Kernels
         const char* const aheadSetUp =
           reinterpret_cast<const char*>(setUps + (ahead < listed ? ahead : 0));
 #if defined(__GNUC__) || defined(__clang__)
+        // Its first and last byte, and for Phong's 84 bytes, which may straddle three lines, the
+        // middle one; flat and Gouraud read only the first 32.
         __builtin_prefetch(aheadSetUp);
-        __builtin_prefetch(aheadSetUp + sizeof(TriangleSetup) - 1); // it may straddle two lines
+        if constexpr (Mode == ShadingMode::Phong)
+        {
+          __builtin_prefetch(aheadSetUp + sizeof(TriangleSetup) / 2);
+          __builtin_prefetch(aheadSetUp + sizeof(TriangleSetup) - 1);
+        }
+        else
+        {
+          __builtin_prefetch(aheadSetUp + 31);
+        }
 #endif
         const float key = keys[pixel];
         if (key == -std::numeric_limits<float>::infinity())
@@ -2028,6 +2062,19 @@ struct Renderer::Kernels
   }
 };
 
+const char* Renderer::LightingInstructions()
+{
+#if SCANSHADE_AVX2_KERNELS
+  return Kernels::HasAvx2() ? "AVX2" : "SSE2";
+#elif defined(__AVX2__)
+  return "the build's (AVX2 or wider)";
+#elif defined(__SSE2__)
+  return "SSE2";
+#else
+  return "the build's";
+#endif
+}
+
 std::string Renderer::KernelName(const Frame& f)
 {
   std::string name;
@@ -2063,6 +2110,7 @@ void Renderer::LightVertices(const Frame& f, Scratch& scratch, std::size_t begin
   PixelBatch& batch = scratch.Batch;
   batch.Reserve(kBlock);
   batch.ParallelView = f.ParallelViewVector;
+  batch.Portable = f.Settings->PortableLighting;
   const bool parallel = f.Input->View.Parallel;
   for (std::size_t first = begin; first < end; first += kBlock)
   {
@@ -2100,6 +2148,7 @@ std::size_t Renderer::ShadeBand(const Frame& f, Scratch& scratch, int band)
   PixelBatch& batch = scratch.Batch;
   batch.Reserve(std::size_t(width));
   batch.ParallelView = f.ParallelViewVector;
+  batch.Portable = f.Settings->PortableLighting;
   const std::vector<std::uint32_t>& triangles = this->BandTriangles[band];
   if (scratch.SetUps.size() < triangles.size())
   {

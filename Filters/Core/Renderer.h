@@ -76,6 +76,9 @@ struct RenderSettings
   /// Tests only: shade with the general kernel instead of the one specialised for the scene
   /// (the two give bit-identical images).
   bool GeneralKernel = false;
+  /// Tests only: light with the SSE2 build of the batched lighting loops even on a CPU that has
+  /// AVX2, where the renderer picks the AVX2 build (the two give bit-identical images).
+  bool PortableLighting = false;
   /// Tests only: scan-convert every back-facing triangle instead of skipping those provably
   /// hidden behind what the front-facing ones drew (the two give bit-identical images).
   bool DrawHiddenBackFaces = false;
@@ -141,6 +144,9 @@ public:
   /// has at least 16 such bands (fewer triangles cross bands, and each band's fixed costs cover
   /// more rows), else 32, so that a small image still splits into enough bands to keep two or
   /// more threads evenly busy.
+  /// The instructions the batched lighting loops run on here: "AVX2" or "SSE2" (or the
+  /// build's own target where it has no second build).
+  static const char* LightingInstructions();
   static int BandShift(int height) { return height >= 16 * 64 ? 6 : 5; }
   static constexpr std::uint32_t kNoTriangle = 0xffffffffu;
   /// Marks a visibility-buffer entry whose weights are already final (a clipped triangle).

@@ -69,6 +69,12 @@ int main()
             settings.GeneralKernel = true;
             renderer.Render(scene, settings, general, &fallback);
             CHECK(SameBits(specialised, general));
+            // The lighting's SSE2 build against the one this CPU picked (AVX2 where it has it).
+            FrameBuffer portable;
+            settings.GeneralKernel = false;
+            settings.PortableLighting = true;
+            renderer.Render(scene, settings, portable);
+            CHECK(SameBits(specialised, portable));
             ++compared;
             // What the kernel names must say the scene left out.
             const std::string& name = chosen.Kernel;
@@ -112,6 +118,7 @@ int main()
     CHECK(stats.Kernel == "phong-perspective-general");
     CHECK(stats.Terms == (std::vector<std::string>{ "diffuse" }));
   }
-  std::cout << compared << " scenes compared, specialised against general kernel\n";
+  std::cout << compared << " scenes compared, specialised against general kernel, and lighting on "
+            << Renderer::LightingInstructions() << " against SSE2\n";
   return coretest::Finish();
 }

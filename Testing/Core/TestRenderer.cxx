@@ -234,6 +234,61 @@ int main()
     CHECK(compared > 1000);
   }
 
+  // Flat on a fine mesh, under perspective and parallel views: more facets show in a band than
+  // the batch they are lit in holds (the image's width), and every pixel still holds the scalar
+  // Evaluate of one of the mesh's facets, at its centroid with its facet normal (flipped when
+  // it faces away), bit for bit.
+  {
+    const TriangleMesh fine = Terrain(40);
+    Scene s = scene;
+    s.Mesh = &fine;
+    RenderSettings flat = settings;
+    flat.Mode = ShadingMode::Flat;
+    flat.Width = 48;
+    flat.Height = 40;
+    flat.ClampIntensity = false;
+    for (bool parallel : { false, true })
+    {
+      s.View = LookAt({ 0.3, -2.2, 1.6 }, { 0, 0, 0 }, 40.0, 1.2, 0.1, 10.0, parallel, 1.2);
+      const IlluminationModel model(s.Surface, s.Lights, s.View.Position);
+      const glm::dvec3 back = -s.View.ViewDirection;
+      const glm::vec3 parallelView(back / glm::length(back));
+      std::vector<std::uint32_t> expected;
+      for (const glm::u32vec3& t : fine.Triangles)
+      {
+        const glm::dvec3 &a = fine.Points[t[0]], &b = fine.Points[t[1]], &c = fine.Points[t[2]];
+        const glm::vec3 centroid =
+          (glm::vec3(a - s.View.Position) + glm::vec3(b - s.View.Position) +
+            glm::vec3(c - s.View.Position)) /
+          3.0f;
+        const glm::dvec3 normal = FacetNormal(a, b, c);
+        const glm::vec3 facet(normal / glm::length(normal));
+        const float length =
+          std::sqrt((centroid.x * centroid.x + centroid.y * centroid.y) + centroid.z * centroid.z);
+        const glm::vec3 view = parallel ? parallelView : centroid * (-1.0f / length);
+        for (float sign : { 1.0f, -1.0f })
+        {
+          expected.push_back(glm::floatBitsToUint(model.Evaluate(centroid, sign * facet, view)));
+        }
+      }
+      std::sort(expected.begin(), expected.end());
+      FrameBuffer frame;
+      renderer.Render(s, flat, frame);
+      int covered = 0, matched = 0;
+      for (std::size_t p = 0; p < frame.Mask.size(); ++p)
+      {
+        if (frame.Mask[p])
+        {
+          ++covered;
+          matched += std::binary_search(
+            expected.begin(), expected.end(), glm::floatBitsToUint(frame.Intensity[p]));
+        }
+      }
+      CHECK(covered > 500);
+      CHECK(matched == covered);
+    }
+  }
+
   // Depth is the eye-space distance along the view direction: a plane facing the camera at
   // distance 5 reads 5 everywhere it covers; the background reads +inf.
   {
