@@ -37,6 +37,22 @@ Light PointLight(const glm::dvec3& position)
   return coretest::Point(position);
 }
 
+// How many pixels of the frame are covered, and how many of those have an intensity that passes.
+template <class Pass>
+std::pair<int, int> CountCovered(const FrameBuffer& frame, Pass&& pass)
+{
+  int covered = 0, passed = 0;
+  for (std::size_t p = 0; p < frame.Mask.size(); ++p)
+  {
+    if (frame.Mask[p])
+    {
+      ++covered;
+      passed += pass(frame.Intensity[p]) ? 1 : 0;
+    }
+  }
+  return { covered, passed };
+}
+
 // A bumpy height-field grid z = f(x, y) in [-1,1]^2 with its analytic normals.
 TriangleMesh Terrain(int n)
 {
@@ -117,16 +133,9 @@ int main()
       one.Mesh = &single;
       FrameBuffer frame;
       renderer.Render(one, settings, frame);
-      int covered = 0, outside = 0;
-      for (std::size_t p = 0; p < frame.Mask.size(); ++p)
-      {
-        if (frame.Mask[p])
-        {
-          ++covered;
-          outside += frame.Intensity[p] < low || frame.Intensity[p] > high;
-        }
-      }
-      CHECK(outside == 0);
+      const auto [covered, inside] =
+        CountCovered(frame, [&](float value) { return value >= low && value <= high; });
+      CHECK(inside == covered);
       trialsCovering += covered > 0;
     }
     CHECK(trialsCovering >= 20); // most of the terrain is in view
@@ -222,14 +231,10 @@ int main()
       const glm::vec3 view = centroid * (-1.0f / length);
       const float expected = IlluminationModel(s.Surface, s.Lights, s.View.Position)
                                .Evaluate(centroid, glm::vec3(0.0f, 0.0f, 1.0f), view);
-      for (std::size_t p = 0; p < frame.Mask.size(); ++p)
-      {
-        if (frame.Mask[p])
-        {
-          CHECK(glm::floatBitsToUint(frame.Intensity[p]) == glm::floatBitsToUint(expected));
-          ++compared;
-        }
-      }
+      const auto [covered, equal] = CountCovered(frame,
+        [&](float value) { return glm::floatBitsToUint(value) == glm::floatBitsToUint(expected); });
+      CHECK(equal == covered);
+      compared += covered;
     }
     CHECK(compared > 1000);
   }
@@ -274,16 +279,10 @@ int main()
       std::sort(expected.begin(), expected.end());
       FrameBuffer frame;
       renderer.Render(s, flat, frame);
-      int covered = 0, matched = 0;
-      for (std::size_t p = 0; p < frame.Mask.size(); ++p)
-      {
-        if (frame.Mask[p])
-        {
-          ++covered;
-          matched += std::binary_search(
-            expected.begin(), expected.end(), glm::floatBitsToUint(frame.Intensity[p]));
-        }
-      }
+      const auto [covered, matched] = CountCovered(frame,
+        [&](float value) {
+          return std::binary_search(expected.begin(), expected.end(), glm::floatBitsToUint(value));
+        });
       CHECK(covered > 500);
       CHECK(matched == covered);
     }
