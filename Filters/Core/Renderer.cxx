@@ -1703,9 +1703,7 @@ struct Renderer::Kernels
   {
     LightBatchBody<ParallelView, Light, Specular, UnitNormals>(model, b, count);
   }
-#endif
 
-#if SCANSHADE_AVX2_KERNELS
   static bool HasAvx2()
   {
     static const bool avx2 = __builtin_cpu_supports("avx2");
