@@ -1685,12 +1685,6 @@ struct Renderer::Kernels
       model, model.GetLights().front(), b, count);
   }
 
-  template <bool ParallelView, Lighting Light, bool Specular, bool UnitNormals>
-  static void LightBatchPortable(const IlluminationModel& model, PixelBatch& b, std::size_t count)
-  {
-    LightBatchBody<ParallelView, Light, Specular, UnitNormals>(model, b, count);
-  }
-
 #if SCANSHADE_AVX2_KERNELS
   // The same loops in 8 lanes on a CPU that has AVX2, chosen when the program runs, so that
   // the default build stays portable. Bit-identical to the SSE2 build: -ffp-contract=off
@@ -1722,7 +1716,8 @@ struct Renderer::Kernels
       return;
     }
 #endif
-    LightBatchPortable<ParallelView, Light, Specular, UnitNormals>(model, b, count);
+    LightBatchBody<ParallelView, Light, Specular, UnitNormals>(
+      model, b, count); // the default build
   }
 
   // Every triangle that shows in rows [rowBegin, rowEnd) set up before any pixel is shaded, in

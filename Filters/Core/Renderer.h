@@ -140,13 +140,14 @@ public:
   bool Render(const Scene& scene, const RenderSettings& settings, FrameBuffer& frame,
     RenderStats* stats = nullptr);
 
+  /// The instructions the batched lighting loops run on here: "AVX2" or "SSE2" (or the
+  /// build's own target where it has no second build).
+  static const char* LightingInstructions();
+
   /// log2 of the rows per band, the unit of work handed to a thread: 64 rows where the image
   /// has at least 16 such bands (fewer triangles cross bands, and each band's fixed costs cover
   /// more rows), else 32, so that a small image still splits into enough bands to keep two or
   /// more threads evenly busy.
-  /// The instructions the batched lighting loops run on here: "AVX2" or "SSE2" (or the
-  /// build's own target where it has no second build).
-  static const char* LightingInstructions();
   static int BandShift(int height) { return height >= 16 * 64 ? 6 : 5; }
   static constexpr std::uint32_t kNoTriangle = 0xffffffffu;
   /// Marks a visibility-buffer entry whose weights are already final (a clipped triangle).
