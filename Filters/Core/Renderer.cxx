@@ -26,6 +26,16 @@
 #define SCANSHADE_AVX2_KERNELS 0
 #endif
 
+// Scan conversion's AVX-512 build, hand-written (the compiler does not vectorise the scalar
+// one), chosen at run time on x86 builds by GCC or Clang.
+#if (defined(__GNUC__) || defined(__clang__)) && defined(__x86_64__)
+#define SCANSHADE_AVX512_SCAN 1
+#define SCANSHADE_AVX512_TARGET __attribute__((target("avx512f,avx512vl,avx512dq,avx512bw,bmi2")))
+#include <immintrin.h>
+#else
+#define SCANSHADE_AVX512_SCAN 0
+#endif
+
 namespace scanshade
 {
 
@@ -1063,65 +1073,250 @@ void SetUpTriangleBatch(TriangleBatch& b, int rowBegin, int rowEnd)
   }
 }
 
+// Triangle k of the batch, which must be Live and have rows.
+SCANSHADE_ALWAYS_INLINE void ScanBatchedTriangle(
+  const TriangleBatch& b, int k, const RasterTarget& target)
+{
+  const double bottomX = b.BottomX[k], bottomY = b.BottomY[k], longSlope = b.LongSlope[k];
+  const bool left = b.Left[k];
+  // Inlined into both calls: as a function of its own it reloaded the triangle's values and
+  // paid a call per half triangle (scan conversion 8.8 -> 8.3 ms at 79k triangles, 36.8 ->
+  // 33.5 ms at 1.3M, one thread).
+  auto walk = [&](double shortX, double shortY, double shortSlope, int first, int last)
+                SCANSHADE_INLINE_LAMBDA
+  {
+#if defined(__SSE2__)
+    // Both edges in one register, the span's start in lane 0: per lane the same operations
+    // as the scalar form below, so the same columns in half the instructions.
+    const __m128d originX = left ? _mm_set_pd(bottomX, shortX) : _mm_set_pd(shortX, bottomX);
+    const __m128d originY = left ? _mm_set_pd(bottomY, shortY) : _mm_set_pd(shortY, bottomY);
+    const __m128d slope =
+      left ? _mm_set_pd(longSlope, shortSlope) : _mm_set_pd(shortSlope, longSlope);
+    const __m128d widthPair = _mm_set1_pd(double(target.Width));
+#endif
+    for (int row = first; row < last; ++row)
+    {
+      const double y = row + 0.5;
+#if defined(__SSE2__)
+      const __m128d x = _mm_add_pd(originX, _mm_mul_pd(_mm_sub_pd(_mm_set1_pd(y), originY), slope));
+      int columns[2];
+      FirstCentresAtOrAfter(x, widthPair, columns);
+      const int columnBegin = columns[0], columnEnd = columns[1];
+#else
+      const double xShort = shortX + (y - shortY) * shortSlope;
+      const double xLong = bottomX + (y - bottomY) * longSlope;
+      const int columnBegin = FirstCentreAtOrAfter(left ? xShort : xLong, 0, target.Width);
+      const int columnEnd = FirstCentreAtOrAfter(left ? xLong : xShort, 0, target.Width);
+#endif
+      if (columnBegin < columnEnd)
+      {
+        // The planes are read only for a row that has a span: most triangles have none.
+        const SpanPlanes planes{ b.X0[k], b.Y0[k], b.B1x[k], b.B1y[k], b.B2x[k], b.B2y[k],
+          b.Key0[k], b.Key10[k], b.Key20[k] };
+        ScanSpan(target, row, columnBegin, columnEnd, planes, b.Stored[k], ScreenWeights);
+      }
+    }
+  };
+  if (b.RowBottom[k] < b.RowMiddle[k])
+  {
+    walk(bottomX, bottomY, b.LowerSlope[k], b.RowBottom[k], b.RowMiddle[k]);
+  }
+  if (b.RowMiddle[k] < b.RowTop[k])
+  {
+    walk(b.MiddleX[k], b.MiddleY[k], b.UpperSlope[k], b.RowMiddle[k], b.RowTop[k]);
+  }
+}
+
 void ScanTriangleBatch(const TriangleBatch& b, const RasterTarget& target)
 {
   for (int k = 0; k < b.Count; ++k)
   {
-    if (!b.Live[k] || b.RowBottom[k] >= b.RowTop[k])
+    if (b.Live[k] && b.RowBottom[k] < b.RowTop[k])
     {
-      continue;
-    }
-    const double bottomX = b.BottomX[k], bottomY = b.BottomY[k], longSlope = b.LongSlope[k];
-    const bool left = b.Left[k];
-    // Inlined into both calls: as a function of its own it reloaded the triangle's values and
-    // paid a call per half triangle (scan conversion 8.8 -> 8.3 ms at 79k triangles, 36.8 ->
-    // 33.5 ms at 1.3M, one thread).
-    auto walk = [&](double shortX, double shortY, double shortSlope, int first, int last)
-                  SCANSHADE_INLINE_LAMBDA
-    {
-#if defined(__SSE2__)
-      // Both edges in one register, the span's start in lane 0: per lane the same operations
-      // as the scalar form below, so the same columns in half the instructions.
-      const __m128d originX = left ? _mm_set_pd(bottomX, shortX) : _mm_set_pd(shortX, bottomX);
-      const __m128d originY = left ? _mm_set_pd(bottomY, shortY) : _mm_set_pd(shortY, bottomY);
-      const __m128d slope =
-        left ? _mm_set_pd(longSlope, shortSlope) : _mm_set_pd(shortSlope, longSlope);
-      const __m128d widthPair = _mm_set1_pd(double(target.Width));
-#endif
-      for (int row = first; row < last; ++row)
-      {
-        const double y = row + 0.5;
-#if defined(__SSE2__)
-        const __m128d x =
-          _mm_add_pd(originX, _mm_mul_pd(_mm_sub_pd(_mm_set1_pd(y), originY), slope));
-        int columns[2];
-        FirstCentresAtOrAfter(x, widthPair, columns);
-        const int columnBegin = columns[0], columnEnd = columns[1];
-#else
-        const double xShort = shortX + (y - shortY) * shortSlope;
-        const double xLong = bottomX + (y - bottomY) * longSlope;
-        const int columnBegin = FirstCentreAtOrAfter(left ? xShort : xLong, 0, target.Width);
-        const int columnEnd = FirstCentreAtOrAfter(left ? xLong : xShort, 0, target.Width);
-#endif
-        if (columnBegin < columnEnd)
-        {
-          // The planes are read only for a row that has a span: most triangles have none.
-          const SpanPlanes planes{ b.X0[k], b.Y0[k], b.B1x[k], b.B1y[k], b.B2x[k], b.B2y[k],
-            b.Key0[k], b.Key10[k], b.Key20[k] };
-          ScanSpan(target, row, columnBegin, columnEnd, planes, b.Stored[k], ScreenWeights);
-        }
-      }
-    };
-    if (b.RowBottom[k] < b.RowMiddle[k])
-    {
-      walk(bottomX, bottomY, b.LowerSlope[k], b.RowBottom[k], b.RowMiddle[k]);
-    }
-    if (b.RowMiddle[k] < b.RowTop[k])
-    {
-      walk(b.MiddleX[k], b.MiddleY[k], b.UpperSlope[k], b.RowMiddle[k], b.RowTop[k]);
+      ScanBatchedTriangle(b, k, target);
     }
   }
 }
+
+#if SCANSHADE_AVX512_SCAN
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ < 13
+// GCC 12's AVX-512 intrinsics pass _mm512_undefined_* values on, which its own
+// -Wmaybe-uninitialized then reports (GCC bug 105593, fixed in GCC 13).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+// FirstCentresAtOrAfter in eight lanes, clamped to [0, highest]: the same subtraction, max, min,
+// truncation and comparison lane by lane (vmaxpd, like maxpd, gives its second operand for NaN),
+// so the same integers.
+SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET __m256i FirstCentresAtOrAfter8(
+  __m512d coordinate, __m512d highest)
+{
+  const __m512d low =
+    _mm512_max_pd(_mm512_sub_pd(coordinate, _mm512_set1_pd(0.5)), _mm512_setzero_pd());
+  const __m512d v = _mm512_min_pd(low, highest);
+  const __m256i truncated = _mm512_cvttpd_epi32(v);
+  const __mmask8 below = _mm512_cmp_pd_mask(_mm512_cvtepi32_pd(truncated), v, _CMP_LT_OQ);
+  return _mm256_mask_add_epi32(truncated, below, truncated, _mm256_set1_epi32(1));
+}
+
+// ScanSpan for screen weights, sixteen pixels at a time under a mask: each lane computes its
+// pixel's weights and key by the scalar operations (k is exact, and -ffp-contract=off keeps
+// every multiply and add apart), and a span covers each pixel once, so testing all of them
+// against the keys held before any is stored is testing them one after the other. Exact ties
+// (rare) are broken by the scalar EarlierInInput.
+SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET void ScanSpan16(const RasterTarget& target, int row,
+  int columnBegin, int columnEnd, float b1Start, float b2Start, __m512 b1Step, __m512 b2Step,
+  __m512 k0, __m512 k10, __m512 k20, std::uint32_t stored)
+{
+  const std::size_t rowOffset = std::size_t(row) * target.Width;
+  float* keyRow = target.Key + rowOffset;
+  std::uint32_t* triangleRow = target.Triangle + rowOffset;
+  float* weightRow = reinterpret_cast<float*>(target.Weights + rowOffset);
+  const __m512i lanes = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  // b1 and b2 of pixels 0-7 interleaved, then of pixels 8-15 (glm::vec2 per pixel).
+  const __m512i lowPairs =
+    _mm512_setr_epi32(0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23);
+  const __m512i highPairs =
+    _mm512_setr_epi32(8, 24, 9, 25, 10, 26, 11, 27, 12, 28, 13, 29, 14, 30, 15, 31);
+  const __m512i storedLanes = _mm512_set1_epi32(int(stored));
+  for (int column = columnBegin; column < columnEnd; column += 16)
+  {
+    const int count = columnEnd - column;
+    const __mmask16 inside = count >= 16 ? __mmask16(0xFFFF) : __mmask16((1u << count) - 1u);
+    const __m512 k =
+      _mm512_cvtepi32_ps(_mm512_add_epi32(_mm512_set1_epi32(column - columnBegin), lanes));
+    const __m512 b1 = _mm512_add_ps(_mm512_set1_ps(b1Start), _mm512_mul_ps(k, b1Step));
+    const __m512 b2 = _mm512_add_ps(_mm512_set1_ps(b2Start), _mm512_mul_ps(k, b2Step));
+    const __m512 key =
+      _mm512_add_ps(_mm512_add_ps(k0, _mm512_mul_ps(b1, k10)), _mm512_mul_ps(b2, k20));
+    const __m512 held = _mm512_maskz_loadu_ps(inside, keyRow + column);
+    // Ordered comparisons: false for NaN, as the scalar > and ==.
+    unsigned nearer = _mm512_mask_cmp_ps_mask(inside, key, held, _CMP_GT_OQ);
+    for (unsigned tied = _mm512_mask_cmp_ps_mask(inside, key, held, _CMP_EQ_OQ); tied;
+         tied &= tied - 1)
+    {
+      const int lane = __builtin_ctz(tied);
+      if (EarlierInInput(target, stored, triangleRow[column + lane], keyRow[column + lane]))
+      {
+        nearer |= 1u << lane;
+      }
+    }
+    if (nearer == 0)
+    {
+      continue;
+    }
+    _mm512_mask_storeu_ps(keyRow + column, __mmask16(nearer), key);
+    _mm512_mask_storeu_epi32(triangleRow + column, __mmask16(nearer), storedLanes);
+    // Each pixel's bit twice, for its two weights (no carries: the deposited bits are apart).
+    _mm512_mask_storeu_ps(weightRow + 2 * column, __mmask16(_pdep_u32(nearer, 0x5555u) * 3u),
+      _mm512_permutex2var_ps(b1, lowPairs, b2));
+    if (nearer > 0xFFu)
+    {
+      _mm512_mask_storeu_ps(weightRow + 2 * column + 16,
+        __mmask16(_pdep_u32(nearer >> 8, 0x5555u) * 3u), _mm512_permutex2var_ps(b1, highPairs, b2));
+    }
+  }
+}
+
+// ScanTriangleBatch on a CPU that has AVX-512: a triangle's rows eight at a time, both edges of
+// each row in lanes by the scalar walk's operations (the lower rows from the bottom corner, the
+// upper ones from the middle corner, selected per lane), then each row's span in ScanSpan16. The
+// scalar form's branches on row and span counts, which vary from triangle to triangle on a fine
+// mesh, become masks. Coverage, keys and weights are those of ScanTriangleBatch bit for bit
+// (Core.KernelEquivalence compares the two; RenderSettings::PortableInstructions).
+SCANSHADE_AVX512_TARGET void ScanTriangleBatchAvx512(
+  const TriangleBatch& b, const RasterTarget& target)
+{
+  const __m512d half = _mm512_set1_pd(0.5);
+  const __m512d width = _mm512_set1_pd(double(target.Width));
+  const __m256i laneRows = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  alignas(32) int begins[8], ends[8];
+  alignas(32) float b1Starts[8], b2Starts[8];
+  for (int k = 0; k < b.Count; ++k)
+  {
+    const int rowBottom = b.RowBottom[k], rowTop = b.RowTop[k];
+    if (!b.Live[k] || rowBottom >= rowTop)
+    {
+      continue;
+    }
+    if (rowTop - rowBottom <= 2)
+    {
+      // One or two rows (most triangles of a mesh finer than the pixels): the scalar walk costs
+      // less than setting up the lanes. Scan conversion at 1.3M triangles, 1920x1080, one
+      // thread: 18.8 ms scalar, 20.6 ms with lanes from two rows on, 18.5 ms from three; at 79k,
+      // lanes from four rows on lost most of the gain of lanes from three.
+      ScanBatchedTriangle(b, k, target);
+      continue;
+    }
+    const bool left = b.Left[k];
+    const __m512d bottomX = _mm512_set1_pd(b.BottomX[k]), bottomY = _mm512_set1_pd(b.BottomY[k]);
+    const __m512d middleX = _mm512_set1_pd(b.MiddleX[k]), middleY = _mm512_set1_pd(b.MiddleY[k]);
+    const __m512d longSlope = _mm512_set1_pd(b.LongSlope[k]);
+    const __m512d lowerSlope = _mm512_set1_pd(b.LowerSlope[k]);
+    const __m512d upperSlope = _mm512_set1_pd(b.UpperSlope[k]);
+    const __m512d originX = _mm512_set1_pd(b.X0[k]), originY = _mm512_set1_pd(b.Y0[k]);
+    const __m512d b1x = _mm512_set1_pd(b.B1x[k]), b1y = _mm512_set1_pd(b.B1y[k]);
+    const __m512d b2x = _mm512_set1_pd(b.B2x[k]), b2y = _mm512_set1_pd(b.B2y[k]);
+    const __m256i middleRow = _mm256_set1_epi32(b.RowMiddle[k]);
+    const __m256i topRow = _mm256_set1_epi32(rowTop);
+    const __m512 b1Step = _mm512_set1_ps(static_cast<float>(b.B1x[k]));
+    const __m512 b2Step = _mm512_set1_ps(static_cast<float>(b.B2x[k]));
+    const __m512 k0 = _mm512_set1_ps(b.Key0[k]);
+    const __m512 k10 = _mm512_set1_ps(b.Key10[k]), k20 = _mm512_set1_ps(b.Key20[k]);
+    const std::uint32_t stored = b.Stored[k];
+    for (int first = rowBottom; first < rowTop; first += 8)
+    {
+      const __m256i rows = _mm256_add_epi32(_mm256_set1_epi32(first), laneRows);
+      const __mmask8 lower = _mm256_cmplt_epi32_mask(rows, middleRow);
+      const __m512d y = _mm512_add_pd(_mm512_cvtepi32_pd(rows), half);
+      const __m512d shortX = _mm512_mask_blend_pd(lower, middleX, bottomX);
+      const __m512d shortY = _mm512_mask_blend_pd(lower, middleY, bottomY);
+      const __m512d shortSlope = _mm512_mask_blend_pd(lower, upperSlope, lowerSlope);
+      const __m512d xShort =
+        _mm512_add_pd(shortX, _mm512_mul_pd(_mm512_sub_pd(y, shortY), shortSlope));
+      const __m512d xLong =
+        _mm512_add_pd(bottomX, _mm512_mul_pd(_mm512_sub_pd(y, bottomY), longSlope));
+      const __m256i begin = FirstCentresAtOrAfter8(left ? xShort : xLong, width);
+      const __m256i end = FirstCentresAtOrAfter8(left ? xLong : xShort, width);
+      unsigned spans =
+        _mm256_mask_cmplt_epi32_mask(_mm256_cmplt_epi32_mask(rows, topRow), begin, end);
+      if (spans == 0)
+      {
+        continue;
+      }
+      // ScanSpan's weights at each span's first centre, in double and rounded to float.
+      const __m512d dy = _mm512_sub_pd(y, originY);
+      const __m512d dx = _mm512_sub_pd(_mm512_add_pd(_mm512_cvtepi32_pd(begin), half), originX);
+      _mm256_store_ps(
+        b1Starts, _mm512_cvtpd_ps(_mm512_add_pd(_mm512_mul_pd(b1x, dx), _mm512_mul_pd(b1y, dy))));
+      _mm256_store_ps(
+        b2Starts, _mm512_cvtpd_ps(_mm512_add_pd(_mm512_mul_pd(b2x, dx), _mm512_mul_pd(b2y, dy))));
+      _mm256_store_si256(reinterpret_cast<__m256i*>(begins), begin);
+      _mm256_store_si256(reinterpret_cast<__m256i*>(ends), end);
+      for (; spans; spans &= spans - 1)
+      {
+        const int lane = __builtin_ctz(spans);
+        const int row = first + lane;
+        target.RowFirst[row] = std::min(target.RowFirst[row], begins[lane]);
+        target.RowLast[row] = std::max(target.RowLast[row], ends[lane]);
+        ScanSpan16(target, first + lane, begins[lane], ends[lane], b1Starts[lane], b2Starts[lane],
+          b1Step, b2Step, k0, k10, k20, stored);
+      }
+    }
+  }
+}
+
+bool HasAvx512()
+{
+  static const bool avx512 = __builtin_cpu_supports("avx512f") &&
+    __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512dq") &&
+    __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("bmi2");
+  return avx512;
+}
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ < 13
+#pragma GCC diagnostic pop
+#endif
+#endif
 
 } // namespace
 
@@ -1288,7 +1483,7 @@ struct PixelBatch
   float *Vx = nullptr, *Vy = nullptr, *Vz = nullptr;
   float* Value = nullptr;
   glm::vec3 ParallelView{ 0.0f };
-  bool Portable = false; // RenderSettings::PortableLighting
+  bool Portable = false; // RenderSettings::PortableInstructions
 
   void Reserve(std::size_t count)
   {
@@ -1359,9 +1554,20 @@ std::size_t Renderer::RasterizeBand(const Frame& f, Scratch& scratch, int band)
   const TriangleMesh& mesh = *f.Input->Mesh;
   TriangleBatch& batch = scratch.Triangles;
   batch.Count = 0;
+#if SCANSHADE_AVX512_SCAN
+  const bool avx512 = HasAvx512() && !f.Settings->PortableInstructions;
+#endif
   auto flush = [&]()
   {
     SetUpTriangleBatch(batch, rowBegin, rowEnd);
+#if SCANSHADE_AVX512_SCAN
+    if (avx512)
+    {
+      ScanTriangleBatchAvx512(batch, target);
+      batch.Count = 0;
+      return;
+    }
+#endif
     ScanTriangleBatch(batch, target);
     batch.Count = 0;
   };
@@ -1690,7 +1896,7 @@ struct Renderer::Kernels
   // the default build stays portable. Bit-identical to the SSE2 build: -ffp-contract=off
   // still forbids fused multiply-adds, and AVX2's +, *, /, sqrt, comparisons and conversions
   // round each lane as SSE2's do. Core.KernelEquivalence compares the two builds' images bit for
-  // bit (RenderSettings::PortableLighting), on a CPU that has AVX2.
+  // bit (RenderSettings::PortableInstructions), on a CPU that has AVX2.
   template <bool ParallelView, Lighting Light, bool Specular, bool UnitNormals>
   __attribute__((target("avx2"))) static void LightBatchAvx2(
     const IlluminationModel& model, PixelBatch& b, std::size_t count)
@@ -2068,6 +2274,17 @@ const char* Renderer::LightingInstructions()
 #endif
 }
 
+const char* Renderer::ScanInstructions()
+{
+#if SCANSHADE_AVX512_SCAN
+  return HasAvx512() ? "AVX-512" : "SSE2";
+#elif defined(__SSE2__)
+  return "SSE2";
+#else
+  return "the build's";
+#endif
+}
+
 std::string Renderer::KernelName(const Frame& f)
 {
   std::string name;
@@ -2103,7 +2320,7 @@ void Renderer::LightVertices(const Frame& f, Scratch& scratch, std::size_t begin
   PixelBatch& batch = scratch.Batch;
   batch.Reserve(kBlock);
   batch.ParallelView = f.ParallelViewVector;
-  batch.Portable = f.Settings->PortableLighting;
+  batch.Portable = f.Settings->PortableInstructions;
   const bool parallel = f.Input->View.Parallel;
   for (std::size_t first = begin; first < end; first += kBlock)
   {
@@ -2141,7 +2358,7 @@ std::size_t Renderer::ShadeBand(const Frame& f, Scratch& scratch, int band)
   PixelBatch& batch = scratch.Batch;
   batch.Reserve(std::size_t(width));
   batch.ParallelView = f.ParallelViewVector;
-  batch.Portable = f.Settings->PortableLighting;
+  batch.Portable = f.Settings->PortableInstructions;
   const std::vector<std::uint32_t>& triangles = this->BandTriangles[band];
   if (scratch.SetUps.size() < triangles.size())
   {

@@ -76,9 +76,10 @@ struct RenderSettings
   /// Tests only: shade with the general kernel instead of the one specialised for the scene
   /// (the two give bit-identical images).
   bool GeneralKernel = false;
-  /// Tests only: light with the SSE2 build of the batched lighting loops even on a CPU that has
-  /// AVX2, where the renderer picks the AVX2 build (the two give bit-identical images).
-  bool PortableLighting = false;
+  /// Tests only: light with the SSE2 build of the batched lighting loops and scan-convert with
+  /// the SSE2 one even on a CPU that has AVX2 and AVX-512, where the renderer picks the AVX2 and
+  /// AVX-512 builds (they give bit-identical images).
+  bool PortableInstructions = false;
   /// Tests only: scan-convert every back-facing triangle instead of skipping those provably
   /// hidden behind what the front-facing ones drew (the two give bit-identical images).
   bool DrawHiddenBackFaces = false;
@@ -143,6 +144,10 @@ public:
   /// The instructions the batched lighting loops run on here: "AVX2" or "SSE2" (or the
   /// build's own target where it has no second build).
   static const char* LightingInstructions();
+
+  /// The instructions scan conversion runs on here: "AVX-512" or "SSE2" (or the build's own
+  /// target where it has no second build).
+  static const char* ScanInstructions();
 
   /// log2 of the rows per band, the unit of work handed to a thread: 64 rows where the image
   /// has at least 16 such bands (fewer triangles cross bands, and each band's fixed costs cover

@@ -1,7 +1,8 @@
 // Every specialised kernel (one light of each kind, with and without specular, perspective,
 // screen-space and parallel views) gives the same image as the general kernel with the same
 // coefficients, bit for bit; and the scene's features choose the kernel that leaves out what
-// it does not need.
+// it does not need. The SSE2 builds of the lighting and of scan conversion give the same images
+// as the AVX2 and AVX-512 builds a CPU that has them picks.
 #include "CoreScenes.h"
 #include "CoreTest.h"
 #include "Renderer.h"
@@ -10,7 +11,10 @@
 #include <glm/ext/matrix_transform.hpp>
 #include <glm/geometric.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <iostream>
+#include <random>
 
 using namespace scanshade;
 using coretest::SameBits;
@@ -69,10 +73,11 @@ int main()
             settings.GeneralKernel = true;
             renderer.Render(scene, settings, general, &fallback);
             CHECK(SameBits(specialised, general));
-            // The lighting's SSE2 build against the one this CPU picked (AVX2 where it has it).
+            // The SSE2 builds of the lighting and the scan conversion against the ones this CPU
+            // picked (AVX2 and AVX-512 where it has them).
             FrameBuffer portable;
             settings.GeneralKernel = false;
-            settings.PortableLighting = true;
+            settings.PortableInstructions = true;
             renderer.Render(scene, settings, portable);
             CHECK(SameBits(specialised, portable));
             ++compared;
@@ -118,7 +123,79 @@ int main()
     CHECK(stats.Kernel == "phong-perspective-general");
     CHECK(stats.Terms == (std::vector<std::string>{ "diffuse" }));
   }
+  // Scan conversion's builds on triangle soups: slivers to several images (spans past sixteen
+  // pixels, more than eight rows), corners at times snapped to pixel centres, and in some soups
+  // every triangle twice, at the same corners with other normals, so that exact ties of keys
+  // are broken by input order and the winner shows in the image.
+  int soups = 0, tied = 0;
+  {
+    std::mt19937 random(20261213);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    std::uniform_int_distribution<int> scale(0, 4);
+    const int width = 61, height = 47;
+    Scene scene;
+    scene.View.WorldToClip =
+      glm::perspective(glm::radians(40.0), double(width) / height, 1.0, 5.0) *
+      glm::lookAt(glm::dvec3(0, 0, 3), glm::dvec3(0.0), glm::dvec3(0, 1, 0));
+    scene.View.Position = glm::dvec3(0, 0, 3);
+    scene.View.ViewDirection = glm::dvec3(0, 0, -1);
+    Light light;
+    light.positional = true;
+    light.position = glm::dvec3(1.0, 2.0, 3.0);
+    scene.Lights = { light };
+    scene.Surface.specular = 0.5;
+    scene.Surface.shininess = 20.0;
+    RenderSettings settings;
+    settings.Width = width;
+    settings.Height = height;
+    settings.Mode = ShadingMode::Phong;
+    for (int trial = 0; trial < 300; ++trial)
+    {
+      TriangleMesh soup;
+      const int count = 1 + trial % 60;
+      const bool twice = trial % 3 == 0;
+      for (int t = 0; t < count; ++t)
+      {
+        const double size = std::pow(10.0, scale(random) - 2.5);
+        const glm::dvec3 centre(unit(random), unit(random), 0.5 * unit(random));
+        const auto first = static_cast<std::uint32_t>(soup.Points.size());
+        for (int k = 0; k < 3; ++k)
+        {
+          glm::dvec3 p = centre + size * glm::dvec3(unit(random), unit(random), unit(random));
+          if (trial % 2 == 1)
+          {
+            p.x = std::round(p.x * 40.0) / 40.0;
+            p.y = std::round(p.y * 40.0) / 40.0;
+          }
+          soup.Points.push_back(p);
+          soup.Normals.emplace_back(unit(random), unit(random), 1.0);
+        }
+        soup.Triangles.emplace_back(first, first + 1, first + 2);
+        if (twice)
+        {
+          for (int k = 0; k < 3; ++k)
+          {
+            soup.Points.push_back(soup.Points[first + k]);
+            soup.Normals.emplace_back(unit(random), unit(random), -1.0);
+          }
+          soup.Triangles.emplace_back(first + 3, first + 4, first + 5);
+        }
+      }
+      scene.Mesh = &soup;
+      FrameBuffer chosen, portable;
+      settings.PortableInstructions = false;
+      renderer.Render(scene, settings, chosen);
+      settings.PortableInstructions = true;
+      renderer.Render(scene, settings, portable);
+      CHECK(SameBits(chosen, portable));
+      ++soups;
+      tied += twice && std::count(chosen.Mask.begin(), chosen.Mask.end(), 1) > 0;
+    }
+  }
+  CHECK(soups == 300 && tied > 50);
   std::cout << compared << " scenes compared, specialised against general kernel, and lighting on "
-            << Renderer::LightingInstructions() << " against SSE2\n";
+            << Renderer::LightingInstructions() << " against SSE2; " << soups
+            << " triangle soups scan-converted on " << Renderer::ScanInstructions()
+            << " against SSE2\n";
   return coretest::Finish();
 }
