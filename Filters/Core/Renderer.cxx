@@ -18,8 +18,8 @@
 #include <thread>
 #include <utility>
 
-// Lighting loops built twice, for SSE2 and for AVX2, where GCC can build for a CPU feature and
-// ask for it at run time (x86 builds that do not already target AVX2).
+// Lighting loops built three times, for SSE2, AVX2 and AVX-512, where GCC can build for a CPU
+// feature and ask for it at run time (x86 builds that do not already target AVX2).
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__AVX2__)
 #define SCANSHADE_AVX2_KERNELS 1
 #else
@@ -1223,7 +1223,7 @@ SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET void ScanSpan16(const RasterTarg
 // upper ones from the middle corner, selected per lane), then each row's span in ScanSpan16. The
 // scalar form's branches on row and span counts, which vary from triangle to triangle on a fine
 // mesh, become masks. Coverage, keys and weights are those of ScanTriangleBatch bit for bit
-// (Core.KernelEquivalence compares the two; RenderSettings::PortableInstructions).
+// (Core.KernelEquivalence compares the two; RenderSettings::Instructions).
 SCANSHADE_AVX512_TARGET void ScanTriangleBatchAvx512(
   const TriangleBatch& b, const RasterTarget& target)
 {
@@ -1483,7 +1483,7 @@ struct PixelBatch
   float *Vx = nullptr, *Vy = nullptr, *Vz = nullptr;
   float* Value = nullptr;
   glm::vec3 ParallelView{ 0.0f };
-  bool Portable = false; // RenderSettings::PortableInstructions
+  InstructionLimit Instructions = InstructionLimit::None; // RenderSettings::Instructions
 
   void Reserve(std::size_t count)
   {
@@ -1555,7 +1555,7 @@ std::size_t Renderer::RasterizeBand(const Frame& f, Scratch& scratch, int band)
   TriangleBatch& batch = scratch.Triangles;
   batch.Count = 0;
 #if SCANSHADE_AVX512_SCAN
-  const bool avx512 = HasAvx512() && !f.Settings->PortableInstructions;
+  const bool avx512 = HasAvx512() && f.Settings->Instructions == InstructionLimit::None;
 #endif
   auto flush = [&]()
   {
@@ -1896,10 +1896,19 @@ struct Renderer::Kernels
   // the default build stays portable. Bit-identical to the SSE2 build: -ffp-contract=off
   // still forbids fused multiply-adds, and AVX2's +, *, /, sqrt, comparisons and conversions
   // round each lane as SSE2's do. Core.KernelEquivalence compares the two builds' images bit for
-  // bit (RenderSettings::PortableInstructions), on a CPU that has AVX2.
+  // bit (RenderSettings::Instructions), on a CPU that has AVX2.
   template <bool ParallelView, Lighting Light, bool Specular, bool UnitNormals>
   __attribute__((target("avx2"))) static void LightBatchAvx2(
     const IlluminationModel& model, PixelBatch& b, std::size_t count)
+  {
+    LightBatchBody<ParallelView, Light, Specular, UnitNormals>(model, b, count);
+  }
+
+  // And in 16 lanes where the CPU has AVX-512 (GCC would otherwise keep to 256-bit vectors),
+  // rounding as SSE2 does for the same reasons.
+  template <bool ParallelView, Lighting Light, bool Specular, bool UnitNormals>
+  __attribute__((target("avx512f,avx512vl,avx512dq,avx512bw,prefer-vector-width=512"))) static void
+  LightBatchAvx512(const IlluminationModel& model, PixelBatch& b, std::size_t count)
   {
     LightBatchBody<ParallelView, Light, Specular, UnitNormals>(model, b, count);
   }
@@ -1916,7 +1925,12 @@ struct Renderer::Kernels
   static void LightBatch(const IlluminationModel& model, PixelBatch& b, std::size_t count)
   {
 #if SCANSHADE_AVX2_KERNELS
-    if (HasAvx2() && !b.Portable)
+    if (HasAvx512() && b.Instructions == InstructionLimit::None)
+    {
+      LightBatchAvx512<ParallelView, Light, Specular, UnitNormals>(model, b, count);
+      return;
+    }
+    if (HasAvx2() && b.Instructions != InstructionLimit::SSE2)
     {
       LightBatchAvx2<ParallelView, Light, Specular, UnitNormals>(model, b, count);
       return;
@@ -2264,7 +2278,7 @@ struct Renderer::Kernels
 const char* Renderer::LightingInstructions()
 {
 #if SCANSHADE_AVX2_KERNELS
-  return Kernels::HasAvx2() ? "AVX2" : "SSE2";
+  return HasAvx512() ? "AVX-512" : Kernels::HasAvx2() ? "AVX2" : "SSE2";
 #elif defined(__AVX2__)
   return "the build's (AVX2 or wider)";
 #elif defined(__SSE2__)
@@ -2320,7 +2334,7 @@ void Renderer::LightVertices(const Frame& f, Scratch& scratch, std::size_t begin
   PixelBatch& batch = scratch.Batch;
   batch.Reserve(kBlock);
   batch.ParallelView = f.ParallelViewVector;
-  batch.Portable = f.Settings->PortableInstructions;
+  batch.Instructions = f.Settings->Instructions;
   const bool parallel = f.Input->View.Parallel;
   for (std::size_t first = begin; first < end; first += kBlock)
   {
@@ -2358,7 +2372,7 @@ std::size_t Renderer::ShadeBand(const Frame& f, Scratch& scratch, int band)
   PixelBatch& batch = scratch.Batch;
   batch.Reserve(std::size_t(width));
   batch.ParallelView = f.ParallelViewVector;
-  batch.Portable = f.Settings->PortableInstructions;
+  batch.Instructions = f.Settings->Instructions;
   const std::vector<std::uint32_t>& triangles = this->BandTriangles[band];
   if (scratch.SetUps.size() < triangles.size())
   {

@@ -58,6 +58,16 @@ enum class Interpolation
 const char* ToString(ShadingMode mode);
 const char* ToString(Interpolation interpolation);
 
+/// The widest instructions the kernels built for several may use (tests only; every choice
+/// gives bit-identical images): the lighting loops are built for AVX-512, AVX2 and SSE2, scan
+/// conversion for AVX-512 and SSE2, and each picks the widest the CPU has within the limit.
+enum class InstructionLimit
+{
+  None,
+  AVX2,
+  SSE2
+};
+
 struct RenderSettings
 {
   int Width = 512;
@@ -76,10 +86,8 @@ struct RenderSettings
   /// Tests only: shade with the general kernel instead of the one specialised for the scene
   /// (the two give bit-identical images).
   bool GeneralKernel = false;
-  /// Tests only: light with the SSE2 build of the batched lighting loops and scan-convert with
-  /// the SSE2 one even on a CPU that has AVX2 and AVX-512, where the renderer picks the AVX2 and
-  /// AVX-512 builds (they give bit-identical images).
-  bool PortableInstructions = false;
+  /// Tests only: the widest instructions the kernels built for several may use.
+  InstructionLimit Instructions = InstructionLimit::None;
   /// Tests only: scan-convert every back-facing triangle instead of skipping those provably
   /// hidden behind what the front-facing ones drew (the two give bit-identical images).
   bool DrawHiddenBackFaces = false;
@@ -141,7 +149,7 @@ public:
   bool Render(const Scene& scene, const RenderSettings& settings, FrameBuffer& frame,
     RenderStats* stats = nullptr);
 
-  /// The instructions the batched lighting loops run on here: "AVX2" or "SSE2" (or the
+  /// The instructions the batched lighting loops run on here: "AVX-512", "AVX2" or "SSE2" (or the
   /// build's own target where it has no second build).
   static const char* LightingInstructions();
 

@@ -1,8 +1,8 @@
 // Every specialised kernel (one light of each kind, with and without specular, perspective,
 // screen-space and parallel views) gives the same image as the general kernel with the same
 // coefficients, bit for bit; and the scene's features choose the kernel that leaves out what
-// it does not need. The SSE2 builds of the lighting and of scan conversion give the same images
-// as the AVX2 and AVX-512 builds a CPU that has them picks.
+// it does not need. The AVX2 and SSE2 builds of the lighting and the SSE2 build of scan
+// conversion give the same images as the widest builds the CPU has.
 #include "CoreScenes.h"
 #include "CoreTest.h"
 #include "Renderer.h"
@@ -73,13 +73,17 @@ int main()
             settings.GeneralKernel = true;
             renderer.Render(scene, settings, general, &fallback);
             CHECK(SameBits(specialised, general));
-            // The SSE2 builds of the lighting and the scan conversion against the ones this CPU
-            // picked (AVX2 and AVX-512 where it has them).
-            FrameBuffer portable;
+            // The lighting's and scan conversion's narrower builds against the widest this CPU
+            // has (AVX-512 and AVX2 where it has them).
             settings.GeneralKernel = false;
-            settings.PortableInstructions = true;
-            renderer.Render(scene, settings, portable);
-            CHECK(SameBits(specialised, portable));
+            for (InstructionLimit limit : { InstructionLimit::AVX2, InstructionLimit::SSE2 })
+            {
+              FrameBuffer narrower;
+              settings.Instructions = limit;
+              renderer.Render(scene, settings, narrower);
+              CHECK(SameBits(specialised, narrower));
+            }
+            settings.Instructions = InstructionLimit::None;
             ++compared;
             // What the kernel names must say the scene left out.
             const std::string& name = chosen.Kernel;
@@ -183,9 +187,9 @@ int main()
       }
       scene.Mesh = &soup;
       FrameBuffer chosen, portable;
-      settings.PortableInstructions = false;
+      settings.Instructions = InstructionLimit::None;
       renderer.Render(scene, settings, chosen);
-      settings.PortableInstructions = true;
+      settings.Instructions = InstructionLimit::SSE2;
       renderer.Render(scene, settings, portable);
       CHECK(SameBits(chosen, portable));
       ++soups;
@@ -194,7 +198,7 @@ int main()
   }
   CHECK(soups == 300 && tied > 50);
   std::cout << compared << " scenes compared, specialised against general kernel, and lighting on "
-            << Renderer::LightingInstructions() << " against SSE2; " << soups
+            << Renderer::LightingInstructions() << " against AVX2 and SSE2; " << soups
             << " triangle soups scan-converted on " << Renderer::ScanInstructions()
             << " against SSE2\n";
   return coretest::Finish();
