@@ -69,6 +69,17 @@ double Milliseconds(Clock::time_point from, Clock::time_point to)
   return std::chrono::duration<double, std::milli>(to - from).count();
 }
 
+#if SCANSHADE_AVX512_SCAN
+// What the AVX-512 builds use: AVX-512 F, VL, DQ, BW and BMI2 (pdep).
+bool HasAvx512()
+{
+  static const bool avx512 = __builtin_cpu_supports("avx512f") &&
+    __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512dq") &&
+    __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("bmi2");
+  return avx512;
+}
+#endif
+
 glm::dvec2 ToWindow(const glm::dvec4& clip, int width, int height)
 {
   const double inverseW = 1.0 / clip.w;
@@ -131,7 +142,8 @@ struct Renderer::Frame
   int BandShift;                // log2 of the rows per band: Renderer::BandShift
   int Bands;
   std::size_t Chunks;
-  bool Bump; // a height map to perturb normals with, texture coordinates, a non-zero scale
+  bool Bump;       // a height map to perturb normals with, texture coordinates, a non-zero scale
+  bool Attributes; // scan conversion stores normals and positions (Phong, no bumps, AVX-512)
   bool OutputHoldsLastFrame; // the output is this renderer's last frame, untouched since
 
   // The rows [first, second) of a band.
@@ -320,6 +332,14 @@ bool Renderer::Render(
   f.Chunks = (mesh.Triangles.size() + kChunkSize - 1) / kChunkSize;
   f.Bump = input.Bump && input.Bump->IsValid() && input.BumpScale != 0.0f && mesh.HasTexCoords() &&
     settings.Mode != ShadingMode::Gouraud;
+  // Where scan conversion runs in AVX-512 (Phong, no bumps): the portable build keeps the
+  // weights, which the kernel-equivalence test then compares the attributes against.
+#if SCANSHADE_AVX512_SCAN
+  f.Attributes = settings.Mode == ShadingMode::Phong && !f.Bump && HasAvx512() &&
+    settings.Instructions == InstructionLimit::None;
+#else
+  f.Attributes = false;
+#endif
   f.Normals = nullptr;
   if (settings.Mode != ShadingMode::Flat)
   {
@@ -807,12 +827,55 @@ void Renderer::BinTriangles(const Frame& f, std::size_t chunkBegin, std::size_t 
 namespace
 {
 
+// What shading a pixel of one triangle needs, set up once per triangle and band: one entry per
+// entry of the band's triangle list, so nothing is set up twice and nothing evicts anything.
+// Only the shading mode's part is filled in; the entry is kept small (84 bytes) because a fine
+// mesh sets up nearly one triangle per pixel and the array is read at random.
+struct TriangleSetup
+{
+  float Q1, Q2; // 1/w at corners 1 and 2: perspective weights
+  float Sign;   // -1: back-facing under two-sided lighting
+  struct PhongPart
+  {
+    glm::vec3 N0, N10, N20; // normals, flipped when back-facing
+    glm::vec3 P0, P10, P20; // eye-relative positions
+  };
+  struct GouraudPart
+  {
+    float I0, I10, I20;
+    float IMin, IMax;
+  };
+  union
+  {
+    PhongPart Phong;
+    GouraudPart Gouraud;
+    float Intensity; // flat
+  };
+};
+static_assert(offsetof(TriangleSetup, Gouraud) + sizeof(TriangleSetup::GouraudPart) <= 32,
+  "flat and Gouraud read a set-up's first 32 bytes (the prefetch in ShadeRows)");
+// How many pixels ahead shading asks for a pixel's set-up (16 and 32 measured alike).
+constexpr std::size_t kSetUpsAhead = 16;
+
 // Scan conversion writes the visibility buffers of rows [rowBegin, rowEnd): per pixel the
 // nearness key (1/w under perspective, -depth under parallel projection: linear in the image,
 // larger is nearer), the triangle and the two screen-space weights. The perspective division
 // waits for the shading pass, which does it once per visible pixel instead of once per pixel
 // tested. A clipped piece stores its final weights in the input triangle instead, and says so
 // with kClippedBit.
+//
+// Phong without bump mapping, where scan conversion runs in AVX-512, stores instead of the
+// weights each pixel's interpolated normal and eye-relative position, in six planes over the
+// band's rows (the task's own, which shades the band next): scan conversion has the triangle's
+// set-up at hand when it stores a pixel, where shading gathered each pixel's set-up at random
+// (a fifth of a 79k-triangle frame). They are what shading computes from the weights, by the
+// same operations, so the images are the same; a pixel drawn again stores them again.
+struct AttributePlanes
+{
+  float* Plane[6]; // n.x, n.y, n.z, p.x, p.y, p.z; row r, column c at (r - FirstRow) Width + c
+  int FirstRow;
+};
+
 struct RasterTarget
 {
   int Width;
@@ -824,7 +887,76 @@ struct RasterTarget
   const std::uint32_t* Order; // the band's triangle list, which stored entries index
   bool Perspective;           // key = 1/w
   bool PerspectiveWeights;    // attributes interpolated perspective-correctly
+  bool StoresAttributes;      // Phong without bumps: Attributes, not Weights
+  AttributePlanes Attributes;
+  // A triangle's facet normal, for a pixel whose interpolated normal cancels (rare):
+  // FacetNormal(FacetContext, entry).
+  glm::vec3 (*FacetNormal)(const void* context, std::uint32_t entry);
+  const void* FacetContext;
 };
+
+// The planes of rows [rowBegin, rowEnd) in storage, grown to hold them if grow, else empty
+// where storage does not hold them.
+inline AttributePlanes PlanesOf(
+  std::vector<float>& storage, int width, int rowBegin, int rowEnd, bool grow)
+{
+  const std::size_t plane = std::size_t(rowEnd - rowBegin) * std::size_t(width);
+  if (grow && storage.size() < 6 * plane)
+  {
+    storage.resize(6 * plane);
+  }
+  AttributePlanes planes{ { nullptr, nullptr, nullptr, nullptr, nullptr, nullptr }, rowBegin };
+  if (storage.size() >= 6 * plane)
+  {
+    for (int k = 0; k < 6; ++k)
+    {
+      planes.Plane[k] = storage.data() + k * plane;
+    }
+  }
+  return planes;
+}
+
+// The attribute planes' index of a pixel.
+inline std::size_t AttributeIndex(const RasterTarget& target, int row, int column)
+{
+  return std::size_t(row - target.Attributes.FirstRow) * std::size_t(target.Width) +
+    std::size_t(column);
+}
+
+// Stores a pixel's normal and position from its triangle's set-up and weights w, resolved here
+// (perspective division, clamping) unless final already (a clipped piece): ShadeRows' former
+// per-pixel code, operation for operation.
+SCANSHADE_ALWAYS_INLINE void StoreAttributes(const RasterTarget& target, const TriangleSetup& s,
+  std::uint32_t entry, int row, int column, glm::vec2 w, float key, bool resolve)
+{
+  if (resolve)
+  {
+    if (target.Perspective && target.PerspectiveWeights)
+    {
+      const float depth = 1.0f / key;
+      w.x = w.x * s.Q1 * depth;
+      w.y = w.y * s.Q2 * depth;
+    }
+    w.x = ClampWeight(w.x, 1.0f);
+    w.y = ClampWeight(w.y, 1.0f - w.x);
+  }
+  const TriangleSetup::PhongPart& phong = s.Phong;
+  glm::vec3 n = phong.N0 + w.x * phong.N10 + w.y * phong.N20;
+  // Opposing vertex normals can cancel: fall back to the facet's own normal.
+  if (!(glm::dot(n, n) > 1e-12f))
+  {
+    n = s.Sign * target.FacetNormal(target.FacetContext, entry);
+  }
+  const glm::vec3 p = phong.P0 + w.x * phong.P10 + w.y * phong.P20;
+  const std::size_t i = AttributeIndex(target, row, column);
+  float* const* planes = target.Attributes.Plane;
+  planes[0][i] = n.x;
+  planes[1][i] = n.y;
+  planes[2][i] = n.z;
+  planes[3][i] = p.x;
+  planes[4][i] = p.y;
+  planes[5][i] = p.z;
+}
 
 // On an exact tie of keys at a pixel, whether the triangle drawn now (stored) comes before the
 // one the pixel holds in the input, so that it wins as it would drawing in input order. A
@@ -850,9 +982,10 @@ struct SpanPlanes
 // are drawn in; it stores weights(b1, b2, key). Drawing every triangle in input order with
 // "nearer wins, ties keep the first drawn" gives the same pixels, so a band may draw its back
 // faces last.
-template <class WeightsOf>
+// store(row, column, b1, b2, key) stores the weights or the attributes.
+template <class Store>
 SCANSHADE_ALWAYS_INLINE void ScanSpan(const RasterTarget& target, int row, int columnBegin,
-  int columnEnd, const SpanPlanes& p, std::uint32_t stored, WeightsOf&& weightsOf)
+  int columnEnd, const SpanPlanes& p, std::uint32_t stored, Store&& store)
 {
   const double dy = row + 0.5 - p.OriginY;
   const double dx = columnBegin + 0.5 - p.OriginX;
@@ -865,7 +998,6 @@ SCANSHADE_ALWAYS_INLINE void ScanSpan(const RasterTarget& target, int row, int c
   const std::size_t rowOffset = std::size_t(row) * target.Width;
   float* keyRow = target.Key + rowOffset;
   std::uint32_t* triangleRow = target.Triangle + rowOffset;
-  glm::vec2* weightRow = target.Weights + rowOffset;
   for (int column = columnBegin; column < columnEnd; ++column)
   {
     const float k = static_cast<float>(column - columnBegin);
@@ -878,19 +1010,14 @@ SCANSHADE_ALWAYS_INLINE void ScanSpan(const RasterTarget& target, int row, int c
     {
       keyRow[column] = key;
       triangleRow[column] = stored;
-      weightRow[column] = weightsOf(b1, b2, key);
+      store(row, column, b1, b2, key);
     }
   }
 }
 
-// Screen weights as they are: shading divides them by w.
-inline glm::vec2 ScreenWeights(float b1, float b2, float)
-{
-  return { b1, b2 };
-}
-
+// setUp: the input triangle's set-up where the target stores attributes, else null.
 void ScanClippedPiece(const RasterTriangle& rt, std::uint32_t entry, int rowBegin, int rowEnd,
-  const RasterTarget& target)
+  const RasterTarget& target, const TriangleSetup* setUp)
 {
   const double area2 = SignedArea2(rt.Window);
   if (!(area2 != 0.0) || !std::isfinite(area2))
@@ -918,11 +1045,21 @@ void ScanClippedPiece(const RasterTriangle& rt, std::uint32_t entry, int rowBegi
     weights.y = ClampWeight(weights.y, 1.0f - weights.x);
     return c0 + weights.x * c10 + weights.y * c20;
   };
-  ScanTriangle(rt.Window, rowBegin, rowEnd, target.Width,
-    [&](int row, int columnBegin, int columnEnd)
+  auto store = [&](int row, int column, float b1, float b2, float key)
+  {
+    const glm::vec2 weights = inputWeights(b1, b2, key);
+    if (setUp)
     {
-      ScanSpan(
-        target, row, columnBegin, columnEnd, planes, entry | Renderer::kClippedBit, inputWeights);
+      StoreAttributes(target, *setUp, entry, row, column, weights, key, false);
+    }
+    else
+    {
+      target.Weights[std::size_t(row) * target.Width + column] = weights;
+    }
+  };
+  ScanTriangle(rt.Window, rowBegin, rowEnd, target.Width,
+    [&](int row, int columnBegin, int columnEnd) {
+      ScanSpan(target, row, columnBegin, columnEnd, planes, entry | Renderer::kClippedBit, store);
     });
 }
 
@@ -947,6 +1084,10 @@ struct TriangleBatch
   int RowBottom[kSize], RowMiddle[kSize], RowTop[kSize];
   bool Live[kSize], Left[kSize];
   std::uint32_t Stored[kSize];
+  // Where scan conversion stores attributes: each triangle's shading set-up, made at its first
+  // span (most triangles of a fine mesh have none).
+  TriangleSetup SetUp[kSize];
+  bool HasSetUp[kSize];
   int Count = 0;
 };
 
@@ -1073,9 +1214,11 @@ void SetUpTriangleBatch(TriangleBatch& b, int rowBegin, int rowEnd)
   }
 }
 
-// Triangle k of the batch, which must be Live and have rows.
+// Triangle k of the batch, which must be Live and have rows. setUpOf(k): its shading set-up,
+// asked for only where the target stores attributes, at its first span.
+template <class SetUpOf>
 SCANSHADE_ALWAYS_INLINE void ScanBatchedTriangle(
-  const TriangleBatch& b, int k, const RasterTarget& target)
+  const TriangleBatch& b, int k, const RasterTarget& target, SetUpOf& setUpOf)
 {
   const double bottomX = b.BottomX[k], bottomY = b.BottomY[k], longSlope = b.LongSlope[k];
   const bool left = b.Left[k];
@@ -1113,7 +1256,24 @@ SCANSHADE_ALWAYS_INLINE void ScanBatchedTriangle(
         // The planes are read only for a row that has a span: most triangles have none.
         const SpanPlanes planes{ b.X0[k], b.Y0[k], b.B1x[k], b.B1y[k], b.B2x[k], b.B2y[k],
           b.Key0[k], b.Key10[k], b.Key20[k] };
-        ScanSpan(target, row, columnBegin, columnEnd, planes, b.Stored[k], ScreenWeights);
+        const std::uint32_t stored = b.Stored[k];
+        if (target.StoresAttributes)
+        {
+          const TriangleSetup& s = setUpOf(k);
+          ScanSpan(target, row, columnBegin, columnEnd, planes, stored,
+            [&](int r, int column, float b1, float b2, float key) {
+              StoreAttributes(
+                target, s, stored & Renderer::kIdBits, r, column, { b1, b2 }, key, true);
+            });
+        }
+        else
+        {
+          // Screen weights as they are: shading divides them by w.
+          ScanSpan(target, row, columnBegin, columnEnd, planes, stored,
+            [&](int r, int column, float b1, float b2, float) {
+              target.Weights[std::size_t(r) * target.Width + column] = { b1, b2 };
+            });
+        }
       }
     }
   };
@@ -1127,13 +1287,14 @@ SCANSHADE_ALWAYS_INLINE void ScanBatchedTriangle(
   }
 }
 
-void ScanTriangleBatch(const TriangleBatch& b, const RasterTarget& target)
+template <class SetUpOf>
+void ScanTriangleBatch(const TriangleBatch& b, const RasterTarget& target, SetUpOf& setUpOf)
 {
   for (int k = 0; k < b.Count; ++k)
   {
     if (b.Live[k] && b.RowBottom[k] < b.RowTop[k])
     {
-      ScanBatchedTriangle(b, k, target);
+      ScanBatchedTriangle(b, k, target, setUpOf);
     }
   }
 }
@@ -1164,9 +1325,72 @@ SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET __m256i FirstCentresAtOrAfter8(
 // every multiply and add apart), and a span covers each pixel once, so testing all of them
 // against the keys held before any is stored is testing them one after the other. Exact ties
 // (rare) are broken by the scalar EarlierInInput.
+// ClampWeight lane by lane: w > 0 ? (w < high ? w : high) : 0, NaN giving 0.
+SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET __m512 ClampWeights(__m512 w, __m512 high)
+{
+  const __m512 below = _mm512_mask_blend_ps(_mm512_cmp_ps_mask(w, high, _CMP_LT_OQ), high, w);
+  return _mm512_maskz_mov_ps(_mm512_cmp_ps_mask(w, _mm512_setzero_ps(), _CMP_GT_OQ), below);
+}
+
+// origin + wx step1 + wy step2 for one component, as glm computes a + w.x b + w.y c.
+SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET __m512 Interpolate(
+  __m512 wx, __m512 wy, float origin, float step1, float step2)
+{
+  return _mm512_add_ps(
+    _mm512_add_ps(_mm512_set1_ps(origin), _mm512_mul_ps(wx, _mm512_set1_ps(step1))),
+    _mm512_mul_ps(wy, _mm512_set1_ps(step2)));
+}
+
+// StoreAttributes for the lanes of mask: the same operations lane by lane.
+SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET void StoreAttributes16(const RasterTarget& target,
+  const TriangleSetup& s, std::uint32_t entry, int row, int column, __m512 wx, __m512 wy,
+  __m512 key, __mmask16 mask)
+{
+  const __m512 one = _mm512_set1_ps(1.0f);
+  if (target.Perspective && target.PerspectiveWeights)
+  {
+    const __m512 depth = _mm512_div_ps(one, key);
+    wx = _mm512_mul_ps(_mm512_mul_ps(wx, _mm512_set1_ps(s.Q1)), depth);
+    wy = _mm512_mul_ps(_mm512_mul_ps(wy, _mm512_set1_ps(s.Q2)), depth);
+  }
+  wx = ClampWeights(wx, one);
+  wy = ClampWeights(wy, _mm512_sub_ps(one, wx));
+  const TriangleSetup::PhongPart& phong = s.Phong;
+  const __m512 n[3] = { Interpolate(wx, wy, phong.N0.x, phong.N10.x, phong.N20.x),
+    Interpolate(wx, wy, phong.N0.y, phong.N10.y, phong.N20.y),
+    Interpolate(wx, wy, phong.N0.z, phong.N10.z, phong.N20.z) };
+  const __m512 p[3] = { Interpolate(wx, wy, phong.P0.x, phong.P10.x, phong.P20.x),
+    Interpolate(wx, wy, phong.P0.y, phong.P10.y, phong.P20.y),
+    Interpolate(wx, wy, phong.P0.z, phong.P10.z, phong.P20.z) };
+  const std::size_t i = AttributeIndex(target, row, column);
+  float* const* planes = target.Attributes.Plane;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    _mm512_mask_storeu_ps(planes[axis] + i, mask, n[axis]);
+    _mm512_mask_storeu_ps(planes[3 + axis] + i, mask, p[axis]);
+  }
+  // glm::dot(n, n) is (x x + y y) + z z.
+  const __m512 length2 = _mm512_add_ps(
+    _mm512_add_ps(_mm512_mul_ps(n[0], n[0]), _mm512_mul_ps(n[1], n[1])), _mm512_mul_ps(n[2], n[2]));
+  const unsigned cancelled =
+    mask & ~unsigned(_mm512_cmp_ps_mask(length2, _mm512_set1_ps(1e-12f), _CMP_GT_OQ));
+  if (cancelled)
+  {
+    const glm::vec3 facet = s.Sign * target.FacetNormal(target.FacetContext, entry);
+    for (unsigned rest = cancelled; rest; rest &= rest - 1)
+    {
+      const std::size_t lane = i + unsigned(__builtin_ctz(rest));
+      planes[0][lane] = facet.x;
+      planes[1][lane] = facet.y;
+      planes[2][lane] = facet.z;
+    }
+  }
+}
+
+// setUp: the triangle's shading set-up where the target stores attributes, else null.
 SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET void ScanSpan16(const RasterTarget& target, int row,
   int columnBegin, int columnEnd, float b1Start, float b2Start, __m512 b1Step, __m512 b2Step,
-  __m512 k0, __m512 k10, __m512 k20, std::uint32_t stored)
+  __m512 k0, __m512 k10, __m512 k20, std::uint32_t stored, const TriangleSetup* setUp)
 {
   const std::size_t rowOffset = std::size_t(row) * target.Width;
   float* keyRow = target.Key + rowOffset;
@@ -1207,6 +1431,12 @@ SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET void ScanSpan16(const RasterTarg
     }
     _mm512_mask_storeu_ps(keyRow + column, __mmask16(nearer), key);
     _mm512_mask_storeu_epi32(triangleRow + column, __mmask16(nearer), storedLanes);
+    if (setUp)
+    {
+      StoreAttributes16(
+        target, *setUp, stored & Renderer::kIdBits, row, column, b1, b2, key, __mmask16(nearer));
+      continue;
+    }
     // Each pixel's bit twice, for its two weights (no carries: the deposited bits are apart).
     _mm512_mask_storeu_ps(weightRow + 2 * column, __mmask16(_pdep_u32(nearer, 0x5555u) * 3u),
       _mm512_permutex2var_ps(b1, lowPairs, b2));
@@ -1224,8 +1454,9 @@ SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET void ScanSpan16(const RasterTarg
 // scalar form's branches on row and span counts, which vary from triangle to triangle on a fine
 // mesh, become masks. Coverage, keys and weights are those of ScanTriangleBatch bit for bit
 // (Core.KernelEquivalence compares the two; RenderSettings::Instructions).
+template <class SetUpOf>
 SCANSHADE_AVX512_TARGET void ScanTriangleBatchAvx512(
-  const TriangleBatch& b, const RasterTarget& target)
+  const TriangleBatch& b, const RasterTarget& target, SetUpOf& setUpOf)
 {
   const __m512d half = _mm512_set1_pd(0.5);
   const __m512d width = _mm512_set1_pd(double(target.Width));
@@ -1245,7 +1476,7 @@ SCANSHADE_AVX512_TARGET void ScanTriangleBatchAvx512(
       // less than setting up the lanes. Scan conversion at 1.3M triangles, 1920x1080, one
       // thread: 18.8 ms scalar, 20.6 ms with lanes from two rows on, 18.5 ms from three; at 79k,
       // lanes from four rows on lost most of the gain of lanes from three.
-      ScanBatchedTriangle(b, k, target);
+      ScanBatchedTriangle(b, k, target, setUpOf);
       continue;
     }
     const bool left = b.Left[k];
@@ -1293,6 +1524,7 @@ SCANSHADE_AVX512_TARGET void ScanTriangleBatchAvx512(
         b2Starts, _mm512_cvtpd_ps(_mm512_add_pd(_mm512_mul_pd(b2x, dx), _mm512_mul_pd(b2y, dy))));
       _mm256_store_si256(reinterpret_cast<__m256i*>(begins), begin);
       _mm256_store_si256(reinterpret_cast<__m256i*>(ends), end);
+      const TriangleSetup* setUp = target.StoresAttributes ? &setUpOf(k) : nullptr;
       for (; spans; spans &= spans - 1)
       {
         const int lane = __builtin_ctz(spans);
@@ -1300,19 +1532,12 @@ SCANSHADE_AVX512_TARGET void ScanTriangleBatchAvx512(
         target.RowFirst[row] = std::min(target.RowFirst[row], begins[lane]);
         target.RowLast[row] = std::max(target.RowLast[row], ends[lane]);
         ScanSpan16(target, first + lane, begins[lane], ends[lane], b1Starts[lane], b2Starts[lane],
-          b1Step, b2Step, k0, k10, k20, stored);
+          b1Step, b2Step, k0, k10, k20, stored, setUp);
       }
     }
   }
 }
 
-bool HasAvx512()
-{
-  static const bool avx512 = __builtin_cpu_supports("avx512f") &&
-    __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512dq") &&
-    __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("bmi2");
-  return avx512;
-}
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ < 13
 #pragma GCC diagnostic pop
 #endif
@@ -1435,35 +1660,6 @@ bool HiddenBackFace(const Renderer::BackFace& face, int width, int rowBegin, int
   return true;
 }
 
-// What shading a pixel of one triangle needs, set up once per triangle and band: one entry per
-// entry of the band's triangle list, so nothing is set up twice and nothing evicts anything.
-// Only the shading mode's part is filled in; the entry is kept small (84 bytes) because a fine
-// mesh sets up nearly one triangle per pixel and the array is read at random.
-struct TriangleSetup
-{
-  float Q1, Q2; // 1/w at corners 1 and 2: perspective weights
-  float Sign;   // -1: back-facing under two-sided lighting
-  struct PhongPart
-  {
-    glm::vec3 N0, N10, N20; // normals, flipped when back-facing
-    glm::vec3 P0, P10, P20; // eye-relative positions
-  };
-  struct GouraudPart
-  {
-    float I0, I10, I20;
-    float IMin, IMax;
-  };
-  union
-  {
-    PhongPart Phong;
-    GouraudPart Gouraud;
-    float Intensity; // flat
-  };
-};
-static_assert(offsetof(TriangleSetup, Gouraud) + sizeof(TriangleSetup::GouraudPart) <= 32,
-  "flat and Gouraud read a set-up's first 32 bytes (the prefetch in ShadeRows)");
-// How many pixels ahead shading asks for a pixel's set-up (16 and 32 measured alike).
-constexpr std::size_t kSetUpsAhead = 16;
 // Bump mapping's part of a set-up, in an array of its own that only bump-mapped frames fill.
 struct BumpSetup
 {
@@ -1515,143 +1711,8 @@ struct Renderer::Scratch
   std::vector<TriangleSetup> SetUps;
   std::vector<BumpSetup> BumpSetUps;
   std::vector<std::uint8_t> Shown; // per entry of the band's list: shown, and its flag bits
+  std::vector<float> Attributes;   // the band's attribute planes (RasterTarget::Attributes)
 };
-
-std::size_t Renderer::RasterizeBand(const Frame& f, Scratch& scratch, int band)
-{
-  const int width = f.Settings->Width;
-  const int height = f.Settings->Height;
-  const std::pair<int, int> rows = f.BandRows(band);
-  const int rowBegin = rows.first, rowEnd = rows.second;
-  // Only the keys the last frame touched are cleared: a pixel whose key stays -inf is
-  // background, whatever its stale triangle and weights say.
-  const bool keepBackground = f.OutputHoldsLastFrame;
-  for (int row = rowBegin; row < rowEnd; ++row)
-  {
-    this->CoveredFirst[row] = keepBackground ? this->RowFirst[row] : 0;
-    this->CoveredLast[row] = keepBackground ? this->RowLast[row] : width;
-    const auto rowStart = this->PixelKey.begin() + std::ptrdiff_t(row) * width;
-    std::fill(rowStart + this->RowFirst[row],
-      rowStart + std::max(this->RowLast[row], this->RowFirst[row]),
-      -std::numeric_limits<float>::infinity());
-    this->RowFirst[row] = width;
-    this->RowLast[row] = 0;
-  }
-  // Pixels store the triangle's position in the band's list; the z-test makes the drawing
-  // order irrelevant, so the unclipped back faces binned apart are drawn last, if at all.
-  std::vector<std::uint32_t>& order = this->BandTriangles[band];
-  order.clear();
-  std::size_t binned = 0;
-  for (std::size_t chunk = 0; chunk < f.Chunks; ++chunk)
-  {
-    binned += this->Bins[chunk][band].size() + this->BackBins[chunk][band].size();
-  }
-  order.reserve(binned); // target.Order stays valid while the list grows
-  const bool perspective = !f.Input->View.Parallel;
-  const RasterTarget target{ width, this->PixelKey.data(), this->PixelTriangle.data(),
-    this->PixelWeights.data(), this->RowFirst.data(), this->RowLast.data(), order.data(),
-    perspective, f.Settings->Interpolate == Interpolation::PerspectiveCorrect };
-  const TriangleMesh& mesh = *f.Input->Mesh;
-  TriangleBatch& batch = scratch.Triangles;
-  batch.Count = 0;
-#if SCANSHADE_AVX512_SCAN
-  const bool avx512 = HasAvx512() && f.Settings->Instructions == InstructionLimit::None;
-#endif
-  auto flush = [&]()
-  {
-    SetUpTriangleBatch(batch, rowBegin, rowEnd);
-#if SCANSHADE_AVX512_SCAN
-    if (avx512)
-    {
-      ScanTriangleBatchAvx512(batch, target);
-      batch.Count = 0;
-      return;
-    }
-#endif
-    ScanTriangleBatch(batch, target);
-    batch.Count = 0;
-  };
-
-  auto add =
-    [&](std::uint32_t entry, const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2)
-  {
-    const int k = batch.Count++;
-    batch.X0[k] = v0.Window.x;
-    batch.Y0[k] = v0.Window.y;
-    batch.X1[k] = v1.Window.x;
-    batch.Y1[k] = v1.Window.y;
-    batch.X2[k] = v2.Window.x;
-    batch.Y2[k] = v2.Window.y;
-    batch.Key0[k] = v0.Key;
-    batch.Key1[k] = v1.Key;
-    batch.Key2[k] = v2.Key;
-    batch.Entry[k] = entry;
-    if (batch.Count == TriangleBatch::kSize)
-    {
-      flush();
-    }
-  };
-
-  for (std::size_t chunk = 0; chunk < f.Chunks; ++chunk)
-  {
-    for (std::uint32_t t : this->Bins[chunk][band])
-    {
-      const auto entry = static_cast<std::uint32_t>(order.size());
-      order.push_back(t);
-      const glm::u32vec3& tri = mesh.Triangles[t];
-      const RasterVertex& v0 = this->VertexRaster[tri[0]];
-      const RasterVertex& v1 = this->VertexRaster[tri[1]];
-      const RasterVertex& v2 = this->VertexRaster[tri[2]];
-      if ((v0.Outcode | v1.Outcode | v2.Outcode) == 0)
-      {
-        add(entry, v0, v1, v2);
-        continue;
-      }
-      RasterTriangle rt;
-      // Clipped: the polygon is re-derived here exactly as when binning (same operations, same
-      // result) and fanned into triangles that carry their corners' input barycentrics.
-      ClipVertex polygon[kMaxClippedVertices];
-      const int corners = ClipToPolygon([&f](std::size_t i) { return f.Project(i); }, tri, polygon);
-      for (int k = 1; k + 1 < corners; ++k)
-      {
-        const ClipVertex* fan[3] = { &polygon[0], &polygon[k], &polygon[k + 1] };
-        for (int c = 0; c < 3; ++c)
-        {
-          rt.Window[c] = ToWindow(fan[c]->Clip, width, height);
-          rt.Key[c] = NearnessKey(!perspective, fan[c]->Clip.w, fan[c]->Depth);
-          rt.Corner[c] = glm::vec2(fan[c]->Barycentric);
-        }
-        ScanClippedPiece(rt, entry, rowBegin, rowEnd, target);
-      }
-    }
-  }
-  flush();
-  if (order.size() == binned)
-  {
-    return 0; // no back face waits
-  }
-  FarthestPerTile(this->PixelKey.data(), width, rowBegin, rowEnd, this->RowFirst.data(),
-    this->RowLast.data(), scratch.ColumnMin, scratch.TileFarthest);
-  std::size_t skipped = 0;
-  for (std::size_t chunk = 0; chunk < f.Chunks; ++chunk)
-  {
-    for (const BackFace& face : this->BackBins[chunk][band])
-    {
-      if (HiddenBackFace(face, width, rowBegin, rowEnd, scratch.TileFarthest))
-      {
-        ++skipped;
-        continue;
-      }
-      const auto entry = static_cast<std::uint32_t>(order.size());
-      order.push_back(face.Triangle);
-      const glm::u32vec3& tri = mesh.Triangles[face.Triangle];
-      add(
-        entry, this->VertexRaster[tri[0]], this->VertexRaster[tri[1]], this->VertexRaster[tri[2]]);
-    }
-  }
-  flush();
-  return skipped;
-}
 
 // The per-pixel kernels. Everything a scene does not need is decided before the pixel loop:
 // the mode, the interpolation, the projection, and for Phong with one light its kind.
@@ -1680,7 +1741,11 @@ struct Renderer::Kernels
     std::uint8_t* Mask;
     float Background;
     bool Clamp;
+    AttributePlanes Attributes; // where scan conversion stored them (Frame::Attributes), or null
   };
+
+  // GatherAttributesAvx512 stores whole vectors: a batch holds this many entries past a row.
+  static constexpr std::size_t kBatchSlack = 16;
 
   // stored: the visibility-buffer entry, whose flag bits say whether the triangle was clipped
   // and, if not, whether it faces away in the image.
@@ -1776,17 +1841,35 @@ struct Renderer::Kernels
         break;
       }
       case ShadingMode::Phong:
-      {
-        TriangleSetup::PhongPart& phong = s.Phong;
-        phong.N0 = sign * v[0]->Normal;
-        phong.N10 = sign * v[1]->Normal - phong.N0;
-        phong.N20 = sign * v[2]->Normal - phong.N0;
-        phong.P0 = v[0]->EyePosition;
-        phong.P10 = v[1]->EyePosition - phong.P0;
-        phong.P20 = v[2]->EyePosition - phong.P0;
+        SetUpPhongPart(v, sign, s.Phong);
         break;
-      }
     }
+  }
+
+  SCANSHADE_ALWAYS_INLINE static void SetUpPhongPart(
+    const ShadingVertex* const v[3], float sign, TriangleSetup::PhongPart& phong)
+  {
+    phong.N0 = sign * v[0]->Normal;
+    phong.N10 = sign * v[1]->Normal - phong.N0;
+    phong.N20 = sign * v[2]->Normal - phong.N0;
+    phong.P0 = v[0]->EyePosition;
+    phong.P10 = v[1]->EyePosition - phong.P0;
+    phong.P20 = v[2]->EyePosition - phong.P0;
+  }
+
+  // SetUp of an unclipped triangle for Phong without bumps, the part of SetUp it runs, inlined
+  // into scan conversion, which asks for a set-up per triangle it draws.
+  SCANSHADE_ALWAYS_INLINE static void SetUpUnclippedPhong(
+    const Context& c, std::uint32_t stored, TriangleSetup& s)
+  {
+    const glm::u32vec3& tri = c.Mesh->Triangles[c.Triangles[stored & kIdBits]];
+    const ShadingVertex* v[3] = { &c.Self->VertexShading[tri[0]], &c.Self->VertexShading[tri[1]],
+      &c.Self->VertexShading[tri[2]] };
+    s.Q1 = c.Self->VertexRaster[tri[1]].Key;
+    s.Q2 = c.Self->VertexRaster[tri[2]].Key;
+    const bool backFacing = c.F->Settings->TwoSidedLighting && (stored & kBackFacingBit) != 0;
+    s.Sign = backFacing ? -1.0f : 1.0f;
+    SetUpPhongPart(v, s.Sign, s.Phong);
   }
 
   // Background: no facet covers these pixels of the output.
@@ -2017,6 +2100,70 @@ struct Renderer::Kernels
     queued = 0;
   }
 
+#if SCANSHADE_AVX512_SCAN
+  // ShadeRows' loop for batched Phong over pixels [begin, end) of a row in AVX-512, sixteen at a
+  // time: the same background tests, depth and mask lane by lane, and the shown pixels' stored
+  // attributes (from index attributes on) compressed into the batch. Returns the batch's count,
+  // which is at most end - begin: every store writes 16 entries from there, so the batch holds
+  // kBatchSlack more.
+  template <bool Perspective>
+  SCANSHADE_AVX512_TARGET static std::size_t GatherAttributesAvx512(const Context& c,
+    std::size_t begin, std::size_t end, std::size_t attributes, std::size_t& shaded)
+  {
+    const float* const keys = c.Self->PixelKey.data();
+    PixelBatch& batch = *c.Batch;
+    float* const fields[6] = { batch.Nx, batch.Ny, batch.Nz, batch.Px, batch.Py, batch.Pz };
+    const __m512 minusInfinity = _mm512_set1_ps(-std::numeric_limits<float>::infinity());
+    const __m512 largest = _mm512_set1_ps(std::numeric_limits<float>::max());
+    const __m512 sign = _mm512_set1_ps(-0.0f);
+    const __m512i lanes = _mm512_setr_epi64(0, 1, 2, 3, 4, 5, 6, 7);
+    std::size_t gathered = 0;
+    for (std::size_t pixel = begin; pixel < end; pixel += 16, attributes += 16)
+    {
+      const std::size_t count = end - pixel;
+      const __mmask16 inside = count >= 16 ? __mmask16(0xFFFF) : __mmask16((1u << count) - 1u);
+      const __m512 key = _mm512_maskz_loadu_ps(inside, keys + pixel);
+      // key == -inf, then !(|depth| <= max): background, as in the scalar loop.
+      const __mmask16 covered = _mm512_mask_cmp_ps_mask(inside, key, minusInfinity, _CMP_NEQ_UQ);
+      const __m512 depth =
+        Perspective ? _mm512_div_ps(_mm512_set1_ps(1.0f), key) : _mm512_xor_ps(key, sign);
+      const __mmask16 shown =
+        _mm512_mask_cmp_ps_mask(covered, _mm512_andnot_ps(sign, depth), largest, _CMP_LE_OQ);
+      const __mmask16 background = inside & ~shown;
+      if (background)
+      {
+        _mm512_mask_storeu_ps(c.Intensity + pixel, background, _mm512_set1_ps(c.Background));
+        _mm512_mask_storeu_ps(
+          c.Depth + pixel, background, _mm512_set1_ps(std::numeric_limits<float>::infinity()));
+        _mm_mask_storeu_epi8(c.Mask + pixel, background, _mm_setzero_si128());
+      }
+      if (!shown)
+      {
+        continue;
+      }
+      _mm512_mask_storeu_ps(c.Depth + pixel, shown, depth);
+      _mm_mask_storeu_epi8(c.Mask + pixel, shown, _mm_set1_epi8(1));
+      for (int k = 0; k < 6; ++k)
+      {
+        _mm512_storeu_ps(fields[k] + gathered,
+          _mm512_maskz_compress_ps(
+            shown, _mm512_maskz_loadu_ps(shown, c.Attributes.Plane[k] + attributes)));
+      }
+      const __m512i low = _mm512_add_epi64(_mm512_set1_epi64(std::int64_t(pixel)), lanes);
+      const unsigned lowShown = unsigned(__builtin_popcount(shown & 0xFFu));
+      std::size_t* const pixels = batch.Pixel.data() + gathered;
+      _mm512_storeu_si512(pixels, _mm512_maskz_compress_epi64(__mmask8(shown), low));
+      _mm512_storeu_si512(pixels + lowShown,
+        _mm512_maskz_compress_epi64(
+          __mmask8(shown >> 8), _mm512_add_epi64(low, _mm512_set1_epi64(8))));
+      const std::size_t added = lowShown + unsigned(__builtin_popcount(shown >> 8));
+      gathered += added;
+      shaded += added;
+    }
+    return gathered;
+  }
+#endif
+
   template <ShadingMode Mode, bool Perspective, bool PerspectiveWeights, bool ParallelView,
     Lighting Light, bool Specular, bool Bump = false>
   static std::size_t ShadeRows(const Context& c, int rowBegin, int rowEnd)
@@ -2062,115 +2209,126 @@ struct Renderer::Kernels
         rowOffset + coveredLast);
       std::size_t gathered = 0;
       const std::size_t rowEnd = rowOffset + last;
-      for (std::size_t pixel = rowOffset + first; pixel < rowEnd; ++pixel)
+#if SCANSHADE_AVX512_SCAN
+      // Batched Phong reads the attributes scan conversion stored, where it stored them, in
+      // order, and no set-up.
+      if (batched && c.Attributes.Plane[0])
       {
-        // On a fine mesh nearly every pixel shows a triangle of its own, whose set-up is seldom
-        // in cache: ask for the one a few pixels ahead (a stale entry of a background pixel may
-        // lie past the list; it asks for the first instead).
-        const std::uint32_t ahead =
-          pixelTriangles[std::min(pixel + kSetUpsAhead, rowEnd - 1)] & kIdBits;
-        const char* const aheadSetUp =
-          reinterpret_cast<const char*>(setUps + (ahead < listed ? ahead : 0));
-#if defined(__GNUC__) || defined(__clang__)
-        // Its first and last byte, and for Phong's 84 bytes, which may straddle three lines, the
-        // middle one; flat and Gouraud read only the first 32.
-        __builtin_prefetch(aheadSetUp);
-        if constexpr (Mode == ShadingMode::Phong)
-        {
-          __builtin_prefetch(aheadSetUp + sizeof(TriangleSetup) / 2);
-          __builtin_prefetch(aheadSetUp + sizeof(TriangleSetup) - 1);
-        }
-        else
-        {
-          __builtin_prefetch(aheadSetUp + 31);
-        }
+        const std::size_t attributeRow = std::size_t(row - c.Attributes.FirstRow) * width;
+        gathered = GatherAttributesAvx512<Perspective>(
+          c, rowOffset + first, rowEnd, attributeRow + first, shaded);
+      }
+      else
 #endif
-        const float key = keys[pixel];
-        if (key == -std::numeric_limits<float>::infinity())
+        for (std::size_t pixel = rowOffset + first; pixel < rowEnd; ++pixel)
         {
-          FillBackground(c, pixel, pixel + 1);
-          continue;
-        }
-        const std::uint32_t stored = pixelTriangles[pixel];
-        const std::uint32_t entry = stored & kIdBits;
-        const TriangleSetup& s = setUps[entry]; // SetUpShown set up every entry a pixel shows
-        // Depth straight from the key: clip w is the eye depth along the view direction
-        // (vtkCamera's and glm's projections), and the key is 1/w interpolated linearly in the
-        // image (or -depth under a parallel projection). Interpolating the input triangle's
-        // corner depths instead cancels catastrophically when a clipped-away corner is far
-        // behind the eye (a corner at depth -1e30 gave relative errors of 1e23) and gives NaN
-        // (inf - inf) once a corner's float depth overflows. A depth beyond float range is no
-        // depth: the pixel stays background.
-        const float depth = Perspective ? 1.0f / key : -key;
-        if (!(std::abs(depth) <= std::numeric_limits<float>::max()))
-        {
-          FillBackground(c, pixel, pixel + 1);
-          continue;
-        }
-        glm::vec2 w = pixelWeights[pixel];
-        if (!(stored & kClippedBit))
-        {
-          if (Perspective && PerspectiveWeights)
+          // On a fine mesh nearly every pixel shows a triangle of its own, whose set-up is seldom
+          // in cache: ask for the one a few pixels ahead (a stale entry of a background pixel may
+          // lie past the list; it asks for the first instead).
+          const std::uint32_t ahead =
+            pixelTriangles[std::min(pixel + kSetUpsAhead, rowEnd - 1)] & kIdBits;
+          const char* const aheadSetUp =
+            reinterpret_cast<const char*>(setUps + (ahead < listed ? ahead : 0));
+#if defined(__GNUC__) || defined(__clang__)
+          // Its first and last byte, and for Phong's 84 bytes, which may straddle three lines, the
+          // middle one; flat and Gouraud read only the first 32.
+          __builtin_prefetch(aheadSetUp);
+          if constexpr (Mode == ShadingMode::Phong)
           {
-            // Perspective-correct: screen weights divided by w, renormalised by the pixel's
-            // 1/w, which is its key; depth is already 1/key.
-            w.x = w.x * s.Q1 * depth;
-            w.y = w.y * s.Q2 * depth;
+            __builtin_prefetch(aheadSetUp + sizeof(TriangleSetup) / 2);
+            __builtin_prefetch(aheadSetUp + sizeof(TriangleSetup) - 1);
           }
-          w.x = ClampWeight(w.x, 1.0f);
-          w.y = ClampWeight(w.y, 1.0f - w.x);
-        }
-        depthOut[pixel] = depth;
-        maskOut[pixel] = 1;
-        ++shaded;
-        float value;
-        if (Mode == ShadingMode::Flat)
-        {
-          value = s.Intensity;
-        }
-        else if (Mode == ShadingMode::Gouraud)
-        {
-          // The lecture's I = I1 + a1 (I2 - I1) + a2 (I3 - I1); rounding may overshoot the
-          // corners by an ulp, so the result is held to their range.
-          const TriangleSetup::GouraudPart& g = s.Gouraud;
-          value = g.I0 + w.x * g.I10 + w.y * g.I20;
-          value = std::min(std::max(value, g.IMin), g.IMax);
-        }
-        else
-        {
-          const TriangleSetup::PhongPart& phong = s.Phong;
-          glm::vec3 n = phong.N0 + w.x * phong.N10 + w.y * phong.N20;
-          // Opposing vertex normals can cancel: fall back to the facet's own normal (rare:
-          // only now is it worth computing).
-          if (!(glm::dot(n, n) > 1e-12f))
+          else
           {
-            n = s.Sign * c.F->WorldFacetNormal(c.Mesh->Triangles[c.Triangles[entry]]);
+            __builtin_prefetch(aheadSetUp + 31);
           }
-          const glm::vec3 p = phong.P0 + w.x * phong.P10 + w.y * phong.P20;
-          if (batched)
+#endif
+          const float key = keys[pixel];
+          if (key == -std::numeric_limits<float>::infinity())
           {
-            gatheredPixel[gathered] = pixel;
-            nx[gathered] = n.x;
-            ny[gathered] = n.y;
-            nz[gathered] = n.z;
-            px[gathered] = p.x;
-            py[gathered] = p.y;
-            pz[gathered] = p.z;
-            ++gathered;
+            FillBackground(c, pixel, pixel + 1);
             continue;
           }
-          n = glm::normalize(n);
-          // Perturb the surface's own normal, then flip it for a back-facing triangle.
-          const BumpSetup& bump = c.BumpSetUps[entry];
-          const glm::vec2 uv = bump.T0 + w.x * bump.T10 + w.y * bump.T20;
-          n = s.Sign *
-            BumpNormal(*c.F->Input->Bump, bump.Tangents, c.F->Input->BumpScale, uv, s.Sign * n);
-          const glm::vec3 v =
-            ParallelView ? parallelView : TowardsViewer(p.x, p.y, p.z, parallelView);
-          value = model.Evaluate(p, n, v);
+          const std::uint32_t stored = pixelTriangles[pixel];
+          const std::uint32_t entry = stored & kIdBits;
+          const TriangleSetup& s = setUps[entry]; // SetUpShown set up every entry a pixel shows
+          // Depth straight from the key: clip w is the eye depth along the view direction
+          // (vtkCamera's and glm's projections), and the key is 1/w interpolated linearly in the
+          // image (or -depth under a parallel projection). Interpolating the input triangle's
+          // corner depths instead cancels catastrophically when a clipped-away corner is far
+          // behind the eye (a corner at depth -1e30 gave relative errors of 1e23) and gives NaN
+          // (inf - inf) once a corner's float depth overflows. A depth beyond float range is no
+          // depth: the pixel stays background.
+          const float depth = Perspective ? 1.0f / key : -key;
+          if (!(std::abs(depth) <= std::numeric_limits<float>::max()))
+          {
+            FillBackground(c, pixel, pixel + 1);
+            continue;
+          }
+          glm::vec2 w = pixelWeights[pixel];
+          if (!(stored & kClippedBit))
+          {
+            if (Perspective && PerspectiveWeights)
+            {
+              // Perspective-correct: screen weights divided by w, renormalised by the pixel's
+              // 1/w, which is its key; depth is already 1/key.
+              w.x = w.x * s.Q1 * depth;
+              w.y = w.y * s.Q2 * depth;
+            }
+            w.x = ClampWeight(w.x, 1.0f);
+            w.y = ClampWeight(w.y, 1.0f - w.x);
+          }
+          depthOut[pixel] = depth;
+          maskOut[pixel] = 1;
+          ++shaded;
+          float value;
+          if (Mode == ShadingMode::Flat)
+          {
+            value = s.Intensity;
+          }
+          else if (Mode == ShadingMode::Gouraud)
+          {
+            // The lecture's I = I1 + a1 (I2 - I1) + a2 (I3 - I1); rounding may overshoot the
+            // corners by an ulp, so the result is held to their range.
+            const TriangleSetup::GouraudPart& g = s.Gouraud;
+            value = g.I0 + w.x * g.I10 + w.y * g.I20;
+            value = std::min(std::max(value, g.IMin), g.IMax);
+          }
+          else
+          {
+            const TriangleSetup::PhongPart& phong = s.Phong;
+            glm::vec3 n = phong.N0 + w.x * phong.N10 + w.y * phong.N20;
+            // Opposing vertex normals can cancel: fall back to the facet's own normal (rare:
+            // only now is it worth computing).
+            if (!(glm::dot(n, n) > 1e-12f))
+            {
+              n = s.Sign * c.F->WorldFacetNormal(c.Mesh->Triangles[c.Triangles[entry]]);
+            }
+            const glm::vec3 p = phong.P0 + w.x * phong.P10 + w.y * phong.P20;
+            if (batched)
+            {
+              gatheredPixel[gathered] = pixel;
+              nx[gathered] = n.x;
+              ny[gathered] = n.y;
+              nz[gathered] = n.z;
+              px[gathered] = p.x;
+              py[gathered] = p.y;
+              pz[gathered] = p.z;
+              ++gathered;
+              continue;
+            }
+            n = glm::normalize(n);
+            // Perturb the surface's own normal, then flip it for a back-facing triangle.
+            const BumpSetup& bump = c.BumpSetUps[entry];
+            const glm::vec2 uv = bump.T0 + w.x * bump.T10 + w.y * bump.T20;
+            n = s.Sign *
+              BumpNormal(*c.F->Input->Bump, bump.Tangents, c.F->Input->BumpScale, uv, s.Sign * n);
+            const glm::vec3 v =
+              ParallelView ? parallelView : TowardsViewer(p.x, p.y, p.z, parallelView);
+            value = model.Evaluate(p, n, v);
+          }
+          intensityOut[pixel] = clamp ? std::min(std::max(value, 0.0f), 1.0f) : value;
         }
-        intensityOut[pixel] = clamp ? std::min(std::max(value, 0.0f), 1.0f) : value;
-      }
       if (batched && gathered > 0)
       {
         LightBatch<ParallelView, Light, Specular>(model, batch, gathered);
@@ -2364,17 +2522,189 @@ void Renderer::LightVertices(const Frame& f, Scratch& scratch, std::size_t begin
   }
 }
 
+std::size_t Renderer::RasterizeBand(const Frame& f, Scratch& scratch, int band)
+{
+  const int width = f.Settings->Width;
+  const int height = f.Settings->Height;
+  const std::pair<int, int> rows = f.BandRows(band);
+  const int rowBegin = rows.first, rowEnd = rows.second;
+  // Only the keys the last frame touched are cleared: a pixel whose key stays -inf is
+  // background, whatever its stale triangle and weights say.
+  const bool keepBackground = f.OutputHoldsLastFrame;
+  for (int row = rowBegin; row < rowEnd; ++row)
+  {
+    this->CoveredFirst[row] = keepBackground ? this->RowFirst[row] : 0;
+    this->CoveredLast[row] = keepBackground ? this->RowLast[row] : width;
+    const auto rowStart = this->PixelKey.begin() + std::ptrdiff_t(row) * width;
+    std::fill(rowStart + this->RowFirst[row],
+      rowStart + std::max(this->RowLast[row], this->RowFirst[row]),
+      -std::numeric_limits<float>::infinity());
+    this->RowFirst[row] = width;
+    this->RowLast[row] = 0;
+  }
+  // Pixels store the triangle's position in the band's list; the z-test makes the drawing
+  // order irrelevant, so the unclipped back faces binned apart are drawn last, if at all.
+  std::vector<std::uint32_t>& order = this->BandTriangles[band];
+  order.clear();
+  std::size_t binned = 0;
+  for (std::size_t chunk = 0; chunk < f.Chunks; ++chunk)
+  {
+    binned += this->Bins[chunk][band].size() + this->BackBins[chunk][band].size();
+  }
+  order.reserve(binned); // target.Order stays valid while the list grows
+  const bool perspective = !f.Input->View.Parallel;
+  const AttributePlanes planes =
+    PlanesOf(scratch.Attributes, width, rowBegin, rowEnd, f.Attributes);
+  // The facet normal of an entry, for a pixel whose interpolated normal cancels.
+  struct FacetSource
+  {
+    const Frame* F;
+    const std::uint32_t* Order;
+  };
+  const FacetSource facets{ &f, order.data() };
+  const RasterTarget target{ width, this->PixelKey.data(), this->PixelTriangle.data(),
+    this->PixelWeights.data(), this->RowFirst.data(), this->RowLast.data(), order.data(),
+    perspective, f.Settings->Interpolate == Interpolation::PerspectiveCorrect, f.Attributes, planes,
+    [](const void* context, std::uint32_t entry)
+    {
+      const FacetSource& source = *static_cast<const FacetSource*>(context);
+      return source.F->WorldFacetNormal(source.F->Input->Mesh->Triangles[source.Order[entry]]);
+    },
+    &facets };
+  const TriangleMesh& mesh = *f.Input->Mesh;
+  // What Kernels::SetUp reads: the frame, the mesh and the band's list (Phong, no bumps).
+  const Kernels::Context context{ this, &f, &mesh, order.data(), binned, nullptr, nullptr,
+    &scratch.Batch, nullptr, nullptr, nullptr, 0.0f, false, planes };
+  TriangleBatch& batch = scratch.Triangles;
+  batch.Count = 0;
+  auto setUpOf = [&](int k) -> const TriangleSetup&
+  {
+    if (!batch.HasSetUp[k])
+    {
+      Kernels::SetUpUnclippedPhong(context, batch.Stored[k], batch.SetUp[k]);
+      batch.HasSetUp[k] = true;
+    }
+    return batch.SetUp[k];
+  };
+#if SCANSHADE_AVX512_SCAN
+  const bool avx512 = HasAvx512() && f.Settings->Instructions == InstructionLimit::None;
+#endif
+  auto flush = [&]()
+  {
+    SetUpTriangleBatch(batch, rowBegin, rowEnd);
+    std::fill(batch.HasSetUp, batch.HasSetUp + batch.Count, false);
+#if SCANSHADE_AVX512_SCAN
+    if (avx512)
+    {
+      ScanTriangleBatchAvx512(batch, target, setUpOf);
+      batch.Count = 0;
+      return;
+    }
+#endif
+    ScanTriangleBatch(batch, target, setUpOf);
+    batch.Count = 0;
+  };
+
+  auto add =
+    [&](std::uint32_t entry, const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2)
+  {
+    const int k = batch.Count++;
+    batch.X0[k] = v0.Window.x;
+    batch.Y0[k] = v0.Window.y;
+    batch.X1[k] = v1.Window.x;
+    batch.Y1[k] = v1.Window.y;
+    batch.X2[k] = v2.Window.x;
+    batch.Y2[k] = v2.Window.y;
+    batch.Key0[k] = v0.Key;
+    batch.Key1[k] = v1.Key;
+    batch.Key2[k] = v2.Key;
+    batch.Entry[k] = entry;
+    if (batch.Count == TriangleBatch::kSize)
+    {
+      flush();
+    }
+  };
+
+  for (std::size_t chunk = 0; chunk < f.Chunks; ++chunk)
+  {
+    for (std::uint32_t t : this->Bins[chunk][band])
+    {
+      const auto entry = static_cast<std::uint32_t>(order.size());
+      order.push_back(t);
+      const glm::u32vec3& tri = mesh.Triangles[t];
+      const RasterVertex& v0 = this->VertexRaster[tri[0]];
+      const RasterVertex& v1 = this->VertexRaster[tri[1]];
+      const RasterVertex& v2 = this->VertexRaster[tri[2]];
+      if ((v0.Outcode | v1.Outcode | v2.Outcode) == 0)
+      {
+        add(entry, v0, v1, v2);
+        continue;
+      }
+      TriangleSetup clippedSetUp;
+      if (f.Attributes)
+      {
+        std::size_t unused = 0;
+        Kernels::SetUp(context, entry | kClippedBit, clippedSetUp, unused);
+      }
+      RasterTriangle rt;
+      // Clipped: the polygon is re-derived here exactly as when binning (same operations, same
+      // result) and fanned into triangles that carry their corners' input barycentrics.
+      ClipVertex polygon[kMaxClippedVertices];
+      const int corners = ClipToPolygon([&f](std::size_t i) { return f.Project(i); }, tri, polygon);
+      for (int k = 1; k + 1 < corners; ++k)
+      {
+        const ClipVertex* fan[3] = { &polygon[0], &polygon[k], &polygon[k + 1] };
+        for (int c = 0; c < 3; ++c)
+        {
+          rt.Window[c] = ToWindow(fan[c]->Clip, width, height);
+          rt.Key[c] = NearnessKey(!perspective, fan[c]->Clip.w, fan[c]->Depth);
+          rt.Corner[c] = glm::vec2(fan[c]->Barycentric);
+        }
+        ScanClippedPiece(
+          rt, entry, rowBegin, rowEnd, target, f.Attributes ? &clippedSetUp : nullptr);
+      }
+    }
+  }
+  flush();
+  if (order.size() == binned)
+  {
+    return 0; // no back face waits
+  }
+  FarthestPerTile(this->PixelKey.data(), width, rowBegin, rowEnd, this->RowFirst.data(),
+    this->RowLast.data(), scratch.ColumnMin, scratch.TileFarthest);
+  std::size_t skipped = 0;
+  for (std::size_t chunk = 0; chunk < f.Chunks; ++chunk)
+  {
+    for (const BackFace& face : this->BackBins[chunk][band])
+    {
+      if (HiddenBackFace(face, width, rowBegin, rowEnd, scratch.TileFarthest))
+      {
+        ++skipped;
+        continue;
+      }
+      const auto entry = static_cast<std::uint32_t>(order.size());
+      order.push_back(face.Triangle);
+      const glm::u32vec3& tri = mesh.Triangles[face.Triangle];
+      add(
+        entry, this->VertexRaster[tri[0]], this->VertexRaster[tri[1]], this->VertexRaster[tri[2]]);
+    }
+  }
+  flush();
+  return skipped;
+}
+
 std::size_t Renderer::ShadeBand(const Frame& f, Scratch& scratch, int band)
 {
   const int width = f.Settings->Width;
   const std::pair<int, int> rows = f.BandRows(band);
   const int rowBegin = rows.first, rowEnd = rows.second;
   PixelBatch& batch = scratch.Batch;
-  batch.Reserve(std::size_t(width));
+  batch.Reserve(std::size_t(width) + Kernels::kBatchSlack);
   batch.ParallelView = f.ParallelViewVector;
   batch.Instructions = f.Settings->Instructions;
   const std::vector<std::uint32_t>& triangles = this->BandTriangles[band];
-  if (scratch.SetUps.size() < triangles.size())
+  // With attributes stored, shading reads no set-up.
+  if (!f.Attributes && scratch.SetUps.size() < triangles.size())
   {
     scratch.SetUps.resize(triangles.size());
   }
@@ -2382,11 +2712,16 @@ std::size_t Renderer::ShadeBand(const Frame& f, Scratch& scratch, int band)
   {
     scratch.BumpSetUps.resize(triangles.size());
   }
-  const Kernels::Context context{ this, &f, f.Input->Mesh, triangles.data(), triangles.size(),
-    scratch.SetUps.data(), f.Bump ? scratch.BumpSetUps.data() : nullptr, &batch,
-    f.Output->IntensityData(), f.Output->DepthData(), f.Output->MaskData(), f.Settings->Background,
-    f.Settings->ClampIntensity };
-  Kernels::SetUpShown(context, rowBegin, rowEnd, triangles.size(), scratch.Shown);
+  const Kernels::Context context{
+    this, &f, f.Input->Mesh, triangles.data(), triangles.size(), scratch.SetUps.data(),
+    f.Bump ? scratch.BumpSetUps.data() : nullptr, &batch, f.Output->IntensityData(),
+    f.Output->DepthData(), f.Output->MaskData(), f.Settings->Background, f.Settings->ClampIntensity,
+    f.Attributes ? PlanesOf(scratch.Attributes, width, rowBegin, rowEnd, false) : AttributePlanes{}
+  };
+  if (!f.Attributes)
+  {
+    Kernels::SetUpShown(context, rowBegin, rowEnd, triangles.size(), scratch.Shown);
+  }
   const Kernels::RowShader shader = Kernels::Choose(f, f.Settings->GeneralKernel, nullptr);
   return shader(context, rowBegin, rowEnd);
 }

@@ -128,9 +128,12 @@ int main()
     CHECK(stats.Terms == (std::vector<std::string>{ "diffuse" }));
   }
   // Scan conversion's builds on triangle soups: slivers to several images (spans past sixteen
-  // pixels, more than eight rows), corners at times snapped to pixel centres, and in some soups
-  // every triangle twice, at the same corners with other normals, so that exact ties of keys
-  // are broken by input order and the winner shows in the image.
+  // pixels, more than eight rows), corners at times snapped to pixel centres or behind the near
+  // plane, perspective and parallel views, perspective and screen weights, some triangles with
+  // zero normals (the facet normal replaces them), and in some soups every triangle twice, at
+  // the same corners with other normals, so that exact ties of keys are broken by input order
+  // and the winner shows in the image. The AVX-512 build stores Phong's normals and positions
+  // as it scan-converts; the SSE2 build stores weights, from which shading computes them.
   int soups = 0, tied = 0;
   {
     std::mt19937 random(20261213);
@@ -138,9 +141,6 @@ int main()
     std::uniform_int_distribution<int> scale(0, 4);
     const int width = 61, height = 47;
     Scene scene;
-    scene.View.WorldToClip =
-      glm::perspective(glm::radians(40.0), double(width) / height, 1.0, 5.0) *
-      glm::lookAt(glm::dvec3(0, 0, 3), glm::dvec3(0.0), glm::dvec3(0, 1, 0));
     scene.View.Position = glm::dvec3(0, 0, 3);
     scene.View.ViewDirection = glm::dvec3(0, 0, -1);
     Light light;
@@ -153,8 +153,16 @@ int main()
     settings.Width = width;
     settings.Height = height;
     settings.Mode = ShadingMode::Phong;
+    const glm::dmat4 perspective =
+      glm::perspective(glm::radians(40.0), double(width) / height, 1.0, 5.0);
+    const glm::dmat4 parallel = glm::ortho(-1.3, 1.3, -1.0, 1.0, 1.0, 5.0);
+    const glm::dmat4 view = glm::lookAt(glm::dvec3(0, 0, 3), glm::dvec3(0.0), glm::dvec3(0, 1, 0));
     for (int trial = 0; trial < 300; ++trial)
     {
+      scene.View.Parallel = trial % 4 == 3;
+      scene.View.WorldToClip = (scene.View.Parallel ? parallel : perspective) * view;
+      settings.Interpolate =
+        trial % 5 == 4 ? Interpolation::ScreenSpace : Interpolation::PerspectiveCorrect;
       TriangleMesh soup;
       const int count = 1 + trial % 60;
       const bool twice = trial % 3 == 0;
@@ -172,7 +180,8 @@ int main()
             p.y = std::round(p.y * 40.0) / 40.0;
           }
           soup.Points.push_back(p);
-          soup.Normals.emplace_back(unit(random), unit(random), 1.0);
+          soup.Normals.push_back(
+            t % 7 == 3 ? glm::vec3(0.0f) : glm::vec3(unit(random), unit(random), 1.0));
         }
         soup.Triangles.emplace_back(first, first + 1, first + 2);
         if (twice)
