@@ -35,6 +35,9 @@
 #else
 #define SCANSHADE_AVX512_SCAN 0
 #endif
+#if SCANSHADE_AVX2_KERNELS && !SCANSHADE_AVX512_SCAN
+#error "the lighting's AVX-512 build asks HasAvx512, which the AVX-512 scan conversion defines"
+#endif
 
 namespace scanshade
 {
