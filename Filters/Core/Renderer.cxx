@@ -1323,11 +1323,6 @@ SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET __m256i FirstCentresAtOrAfter8(
   return _mm256_mask_add_epi32(truncated, below, truncated, _mm256_set1_epi32(1));
 }
 
-// ScanSpan for screen weights, sixteen pixels at a time under a mask: each lane computes its
-// pixel's weights and key by the scalar operations (k is exact, and -ffp-contract=off keeps
-// every multiply and add apart), and a span covers each pixel once, so testing all of them
-// against the keys held before any is stored is testing them one after the other. Exact ties
-// (rare) are broken by the scalar EarlierInInput.
 // ClampWeight lane by lane: w > 0 ? (w < high ? w : high) : 0, NaN giving 0.
 SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET __m512 ClampWeights(__m512 w, __m512 high)
 {
@@ -1390,7 +1385,12 @@ SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET void StoreAttributes16(const Ras
   }
 }
 
-// setUp: the triangle's shading set-up where the target stores attributes, else null.
+// ScanSpan sixteen pixels at a time under a mask: each lane computes its pixel's weights and key
+// by the scalar operations (k is exact, and -ffp-contract=off keeps every multiply and add
+// apart), and a span covers each pixel once, so testing all of them against the keys held
+// before any is stored is testing them one after the other. Exact ties (rare) are broken by the
+// scalar EarlierInInput. Stores the weights, or with setUp (the triangle's shading set-up, where
+// the target stores attributes) the attributes.
 SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET void ScanSpan16(const RasterTarget& target, int row,
   int columnBegin, int columnEnd, float b1Start, float b2Start, __m512 b1Step, __m512 b2Step,
   __m512 k0, __m512 k10, __m512 k20, std::uint32_t stored, const TriangleSetup* setUp)
@@ -2575,7 +2575,8 @@ std::size_t Renderer::RasterizeBand(const Frame& f, Scratch& scratch, int band)
     },
     &facets };
   const TriangleMesh& mesh = *f.Input->Mesh;
-  // What Kernels::SetUp reads: the frame, the mesh and the band's list (Phong, no bumps).
+  // What Kernels::SetUp and SetUpUnclippedPhong read: the renderer (its vertex records), the
+  // frame (settings, facet normals), the mesh and the band's list (Phong, no bumps).
   const Kernels::Context context{ this, &f, &mesh, order.data(), binned, nullptr, nullptr,
     &scratch.Batch, nullptr, nullptr, nullptr, 0.0f, false, planes };
   TriangleBatch& batch = scratch.Triangles;

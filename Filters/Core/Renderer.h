@@ -59,8 +59,9 @@ const char* ToString(ShadingMode mode);
 const char* ToString(Interpolation interpolation);
 
 /// The widest instructions the kernels built for several may use (tests only; every choice
-/// gives bit-identical images): the lighting loops are built for AVX-512, AVX2 and SSE2, scan
-/// conversion for AVX-512 and SSE2, and each picks the widest the CPU has within the limit.
+/// gives bit-identical images): on x86-64, scan conversion is built for AVX-512 and SSE2, and
+/// with GCC the lighting loops for AVX-512, AVX2 and SSE2 (with Clang for SSE2 only); each picks
+/// the widest the CPU has within the limit.
 enum class InstructionLimit
 {
   None,

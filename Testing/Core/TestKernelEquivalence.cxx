@@ -22,7 +22,8 @@ using coretest::SameBits;
 int main()
 {
   const TriangleMesh sphere = coretest::UvSphere(24, 36);
-  Renderer renderer;
+  // A fresh renderer for every render: one kept across renders would hold the visibility
+  // buffers of the last (a weight a build failed to store would be read from a render before).
   int compared = 0;
   for (bool parallel : { false, true })
   {
@@ -69,9 +70,9 @@ int main()
             settings.Interpolate = interpolation;
             FrameBuffer specialised, general;
             RenderStats chosen, fallback;
-            renderer.Render(scene, settings, specialised, &chosen);
+            Renderer().Render(scene, settings, specialised, &chosen);
             settings.GeneralKernel = true;
-            renderer.Render(scene, settings, general, &fallback);
+            Renderer().Render(scene, settings, general, &fallback);
             CHECK(SameBits(specialised, general));
             // The lighting's and scan conversion's narrower builds against the widest this CPU
             // has (AVX-512 and AVX2 where it has them).
@@ -80,7 +81,7 @@ int main()
             {
               FrameBuffer narrower;
               settings.Instructions = limit;
-              renderer.Render(scene, settings, narrower);
+              Renderer().Render(scene, settings, narrower);
               CHECK(SameBits(specialised, narrower));
             }
             settings.Instructions = InstructionLimit::None;
@@ -123,23 +124,30 @@ int main()
     settings.Width = settings.Height = 32;
     FrameBuffer frame;
     RenderStats stats;
-    renderer.Render(scene, settings, frame, &stats);
+    Renderer().Render(scene, settings, frame, &stats);
     CHECK(stats.Kernel == "phong-perspective-general");
     CHECK(stats.Terms == (std::vector<std::string>{ "diffuse" }));
   }
   // Scan conversion's builds on triangle soups: slivers to several images (spans past sixteen
   // pixels, more than eight rows), corners at times snapped to pixel centres or behind the near
-  // plane, perspective and parallel views, perspective and screen weights, some triangles with
-  // zero normals (the facet normal replaces them), and in some soups every triangle twice, at
-  // the same corners with other normals, so that exact ties of keys are broken by input order
-  // and the winner shows in the image. The AVX-512 build stores Phong's normals and positions
-  // as it scan-converts; the SSE2 build stores weights, from which shading computes them.
+  // plane, perspective and parallel views, perspective and screen weights, flat, Gouraud, Phong
+  // and bump-mapped Phong, two-sided lighting on and off, some triangles with zero normals (the
+  // facet normal replaces them), and in some soups every triangle twice at the same corners,
+  // with other normals and the other winding, listed before or after it: the copy that faces
+  // away is drawn after the front faces, so exact ties of keys go to whichever comes first in
+  // the input, and the winner shows in the image. For Phong without bumps the AVX-512 build
+  // stores normals and positions as it scan-converts; the SSE2 build stores weights, from which
+  // shading computes them.
   int soups = 0, tied = 0;
   {
     std::mt19937 random(20261213);
     std::uniform_real_distribution<double> unit(-1.0, 1.0);
     std::uniform_int_distribution<int> scale(0, 4);
     const int width = 61, height = 47;
+    HeightMap bumps;
+    bumps.Width = bumps.Height = 16;
+    for (int k = 0; k < 16 * 16; ++k)
+      bumps.Samples.push_back(float(unit(random)));
     Scene scene;
     scene.View.Position = glm::dvec3(0, 0, 3);
     scene.View.ViewDirection = glm::dvec3(0, 0, -1);
@@ -149,10 +157,10 @@ int main()
     scene.Lights = { light };
     scene.Surface.specular = 0.5;
     scene.Surface.shininess = 20.0;
+    scene.BumpScale = 0.05f;
     RenderSettings settings;
     settings.Width = width;
     settings.Height = height;
-    settings.Mode = ShadingMode::Phong;
     const glm::dmat4 perspective =
       glm::perspective(glm::radians(40.0), double(width) / height, 1.0, 5.0);
     const glm::dmat4 parallel = glm::ortho(-1.3, 1.3, -1.0, 1.0, 1.0, 5.0);
@@ -163,6 +171,11 @@ int main()
       scene.View.WorldToClip = (scene.View.Parallel ? parallel : perspective) * view;
       settings.Interpolate =
         trial % 5 == 4 ? Interpolation::ScreenSpace : Interpolation::PerspectiveCorrect;
+      settings.Mode = trial % 7 == 1 ? ShadingMode::Flat
+        : trial % 7 == 2             ? ShadingMode::Gouraud
+                                     : ShadingMode::Phong;
+      scene.Bump = trial % 7 == 5 ? &bumps : nullptr;
+      settings.TwoSidedLighting = trial % 11 != 6;
       TriangleMesh soup;
       const int count = 1 + trial % 60;
       const bool twice = trial % 3 == 0;
@@ -182,24 +195,30 @@ int main()
           soup.Points.push_back(p);
           soup.Normals.push_back(
             t % 7 == 3 ? glm::vec3(0.0f) : glm::vec3(unit(random), unit(random), 1.0));
+          soup.TexCoords.emplace_back(unit(random), unit(random));
         }
-        soup.Triangles.emplace_back(first, first + 1, first + 2);
-        if (twice)
+        const glm::u32vec3 triangle(first, first + 1, first + 2);
+        if (!twice)
         {
-          for (int k = 0; k < 3; ++k)
-          {
-            soup.Points.push_back(soup.Points[first + k]);
-            soup.Normals.emplace_back(unit(random), unit(random), -1.0);
-          }
-          soup.Triangles.emplace_back(first + 3, first + 4, first + 5);
+          soup.Triangles.push_back(triangle);
+          continue;
         }
+        for (int k = 0; k < 3; ++k)
+        {
+          soup.Points.push_back(soup.Points[first + k]);
+          soup.Normals.emplace_back(unit(random), unit(random), -1.0);
+          soup.TexCoords.push_back(soup.TexCoords[first + k]);
+        }
+        const glm::u32vec3 copy(first + 3, first + 5, first + 4); // the other winding
+        soup.Triangles.push_back(t % 2 == 0 ? copy : triangle);
+        soup.Triangles.push_back(t % 2 == 0 ? triangle : copy);
       }
       scene.Mesh = &soup;
       FrameBuffer chosen, portable;
       settings.Instructions = InstructionLimit::None;
-      renderer.Render(scene, settings, chosen);
+      Renderer().Render(scene, settings, chosen);
       settings.Instructions = InstructionLimit::SSE2;
-      renderer.Render(scene, settings, portable);
+      Renderer().Render(scene, settings, portable);
       CHECK(SameBits(chosen, portable));
       ++soups;
       tied += twice && std::count(chosen.Mask.begin(), chosen.Mask.end(), 1) > 0;
