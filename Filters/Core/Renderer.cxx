@@ -146,6 +146,7 @@ struct Renderer::Frame
   int Bands;
   std::size_t Chunks;
   bool Bump;       // a height map to perturb normals with, texture coordinates, a non-zero scale
+  bool Avx512Scan; // scan conversion runs its AVX-512 build
   bool Attributes; // scan conversion stores normals and positions (Phong, no bumps, AVX-512)
   bool OutputHoldsLastFrame; // the output is this renderer's last frame, untouched since
 
@@ -335,14 +336,14 @@ bool Renderer::Render(
   f.Chunks = (mesh.Triangles.size() + kChunkSize - 1) / kChunkSize;
   f.Bump = input.Bump && input.Bump->IsValid() && input.BumpScale != 0.0f && mesh.HasTexCoords() &&
     settings.Mode != ShadingMode::Gouraud;
+#if SCANSHADE_AVX512_SCAN
+  f.Avx512Scan = HasAvx512() && settings.Instructions == InstructionLimit::None;
+#else
+  f.Avx512Scan = false;
+#endif
   // Where scan conversion runs in AVX-512 (Phong, no bumps): the portable build keeps the
   // weights, which the kernel-equivalence test then compares the attributes against.
-#if SCANSHADE_AVX512_SCAN
-  f.Attributes = settings.Mode == ShadingMode::Phong && !f.Bump && HasAvx512() &&
-    settings.Instructions == InstructionLimit::None;
-#else
-  f.Attributes = false;
-#endif
+  f.Attributes = settings.Mode == ShadingMode::Phong && !f.Bump && f.Avx512Scan;
   f.Normals = nullptr;
   if (settings.Mode != ShadingMode::Flat)
   {
@@ -860,6 +861,43 @@ static_assert(offsetof(TriangleSetup, Gouraud) + sizeof(TriangleSetup::GouraudPa
 // How many pixels ahead shading asks for a pixel's set-up (16 and 32 measured alike).
 constexpr std::size_t kSetUpsAhead = 16;
 
+// A pixel's final weights from the screen weights stored for its unclipped triangle: with
+// perspective weights divided by w and renormalised by the pixel's 1/w (depth is 1/key), then
+// held to the triangle, which rounding may leave by an ulp. Shading and the attributes scan
+// conversion stores both use it, so the two give the same bits.
+SCANSHADE_ALWAYS_INLINE glm::vec2 ResolveWeights(
+  glm::vec2 w, const TriangleSetup& s, bool perspectiveWeights, float depth)
+{
+  if (perspectiveWeights)
+  {
+    w.x = w.x * s.Q1 * depth;
+    w.y = w.y * s.Q2 * depth;
+  }
+  w.x = ClampWeight(w.x, 1.0f);
+  w.y = ClampWeight(w.y, 1.0f - w.x);
+  return w;
+}
+
+// The interpolated normal (not yet unit) and eye-relative position at final weights w.
+// Opposing vertex normals can cancel: there the triangle's own facet normal, facetNormal() (rare:
+// only then is it worth computing), flipped when the triangle faces away.
+struct PhongSample
+{
+  glm::vec3 Normal, Position;
+};
+template <class FacetNormal>
+SCANSHADE_ALWAYS_INLINE PhongSample PhongAt(
+  const TriangleSetup& s, glm::vec2 w, FacetNormal&& facetNormal)
+{
+  const TriangleSetup::PhongPart& phong = s.Phong;
+  glm::vec3 n = phong.N0 + w.x * phong.N10 + w.y * phong.N20;
+  if (!(glm::dot(n, n) > 1e-12f))
+  {
+    n = s.Sign * facetNormal();
+  }
+  return { n, phong.P0 + w.x * phong.P10 + w.y * phong.P20 };
+}
+
 // Scan conversion writes the visibility buffers of rows [rowBegin, rowEnd): per pixel the
 // nearness key (1/w under perspective, -depth under parallel projection: linear in the image,
 // larger is nearer), the triangle and the two screen-space weights. The perspective division
@@ -934,23 +972,13 @@ SCANSHADE_ALWAYS_INLINE void StoreAttributes(const RasterTarget& target, const T
 {
   if (resolve)
   {
-    if (target.Perspective && target.PerspectiveWeights)
-    {
-      const float depth = 1.0f / key;
-      w.x = w.x * s.Q1 * depth;
-      w.y = w.y * s.Q2 * depth;
-    }
-    w.x = ClampWeight(w.x, 1.0f);
-    w.y = ClampWeight(w.y, 1.0f - w.x);
+    const bool perspectiveWeights = target.Perspective && target.PerspectiveWeights;
+    w = ResolveWeights(w, s, perspectiveWeights, perspectiveWeights ? 1.0f / key : 0.0f);
   }
-  const TriangleSetup::PhongPart& phong = s.Phong;
-  glm::vec3 n = phong.N0 + w.x * phong.N10 + w.y * phong.N20;
-  // Opposing vertex normals can cancel: fall back to the facet's own normal.
-  if (!(glm::dot(n, n) > 1e-12f))
-  {
-    n = s.Sign * target.FacetNormal(target.FacetContext, entry);
-  }
-  const glm::vec3 p = phong.P0 + w.x * phong.P10 + w.y * phong.P20;
+  const PhongSample sample =
+    PhongAt(s, w, [&]() { return target.FacetNormal(target.FacetContext, entry); });
+  const glm::vec3& n = sample.Normal;
+  const glm::vec3& p = sample.Position;
   const std::size_t i = AttributeIndex(target, row, column);
   float* const* planes = target.Attributes.Plane;
   planes[0][i] = n.x;
@@ -2271,15 +2299,7 @@ struct Renderer::Kernels
           glm::vec2 w = pixelWeights[pixel];
           if (!(stored & kClippedBit))
           {
-            if (Perspective && PerspectiveWeights)
-            {
-              // Perspective-correct: screen weights divided by w, renormalised by the pixel's
-              // 1/w, which is its key; depth is already 1/key.
-              w.x = w.x * s.Q1 * depth;
-              w.y = w.y * s.Q2 * depth;
-            }
-            w.x = ClampWeight(w.x, 1.0f);
-            w.y = ClampWeight(w.y, 1.0f - w.x);
+            w = ResolveWeights(w, s, Perspective && PerspectiveWeights, depth);
           }
           depthOut[pixel] = depth;
           maskOut[pixel] = 1;
@@ -2299,15 +2319,10 @@ struct Renderer::Kernels
           }
           else
           {
-            const TriangleSetup::PhongPart& phong = s.Phong;
-            glm::vec3 n = phong.N0 + w.x * phong.N10 + w.y * phong.N20;
-            // Opposing vertex normals can cancel: fall back to the facet's own normal (rare:
-            // only now is it worth computing).
-            if (!(glm::dot(n, n) > 1e-12f))
-            {
-              n = s.Sign * c.F->WorldFacetNormal(c.Mesh->Triangles[c.Triangles[entry]]);
-            }
-            const glm::vec3 p = phong.P0 + w.x * phong.P10 + w.y * phong.P20;
+            const PhongSample sample = PhongAt(
+              s, w, [&]() { return c.F->WorldFacetNormal(c.Mesh->Triangles[c.Triangles[entry]]); });
+            glm::vec3 n = sample.Normal;
+            const glm::vec3& p = sample.Position;
             if (batched)
             {
               gatheredPixel[gathered] = pixel;
@@ -2590,15 +2605,12 @@ std::size_t Renderer::RasterizeBand(const Frame& f, Scratch& scratch, int band)
     }
     return batch.SetUp[k];
   };
-#if SCANSHADE_AVX512_SCAN
-  const bool avx512 = HasAvx512() && f.Settings->Instructions == InstructionLimit::None;
-#endif
   auto flush = [&]()
   {
     SetUpTriangleBatch(batch, rowBegin, rowEnd);
     std::fill(batch.HasSetUp, batch.HasSetUp + batch.Count, false);
 #if SCANSHADE_AVX512_SCAN
-    if (avx512)
+    if (f.Avx512Scan)
     {
       ScanTriangleBatchAvx512(batch, target, setUpOf);
       batch.Count = 0;
