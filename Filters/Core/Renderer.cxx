@@ -1351,6 +1351,31 @@ SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET __m256i FirstCentresAtOrAfter8(
   return _mm256_mask_add_epi32(truncated, below, truncated, _mm256_set1_epi32(1));
 }
 
+// A masked store of the lanes of mask, in 128 bits where they are among the first four (nine
+// spans in ten at 79k triangles): a 512-bit store at an arbitrary column nearly always crosses
+// a cache line, which costs a second store, and eight of them per span were a quarter of scan
+// conversion's time (79k triangles, 1920x1080); the narrow ones made it 9% faster.
+SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET void StoreLanes(float* to, __mmask16 mask, __m512 v)
+{
+  if (mask <= 0xFu)
+  {
+    _mm_mask_storeu_ps(to, __mmask8(mask), _mm512_castps512_ps128(v));
+    return;
+  }
+  _mm512_mask_storeu_ps(to, mask, v);
+}
+
+SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET void StoreLanes(
+  std::uint32_t* to, __mmask16 mask, __m512i v)
+{
+  if (mask <= 0xFu)
+  {
+    _mm_mask_storeu_epi32(to, __mmask8(mask), _mm512_castsi512_si128(v));
+    return;
+  }
+  _mm512_mask_storeu_epi32(to, mask, v);
+}
+
 // ClampWeight lane by lane: w > 0 ? (w < high ? w : high) : 0, NaN giving 0.
 SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET __m512 ClampWeights(__m512 w, __m512 high)
 {
@@ -1392,8 +1417,8 @@ SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET void StoreAttributes16(const Ras
   float* const* planes = target.Attributes.Plane;
   for (int axis = 0; axis < 3; ++axis)
   {
-    _mm512_mask_storeu_ps(planes[axis] + i, mask, n[axis]);
-    _mm512_mask_storeu_ps(planes[3 + axis] + i, mask, p[axis]);
+    StoreLanes(planes[axis] + i, mask, n[axis]);
+    StoreLanes(planes[3 + axis] + i, mask, p[axis]);
   }
   // glm::dot(n, n) is (x x + y y) + z z.
   const __m512 length2 = _mm512_add_ps(
@@ -1460,8 +1485,8 @@ SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET void ScanSpan16(const RasterTarg
     {
       continue;
     }
-    _mm512_mask_storeu_ps(keyRow + column, __mmask16(nearer), key);
-    _mm512_mask_storeu_epi32(triangleRow + column, __mmask16(nearer), storedLanes);
+    StoreLanes(keyRow + column, __mmask16(nearer), key);
+    StoreLanes(triangleRow + column, __mmask16(nearer), storedLanes);
     if (setUp)
     {
       StoreAttributes16(
@@ -1469,8 +1494,17 @@ SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET void ScanSpan16(const RasterTarg
       continue;
     }
     // Each pixel's bit twice, for its two weights (no carries: the deposited bits are apart).
-    _mm512_mask_storeu_ps(weightRow + 2 * column, __mmask16(_pdep_u32(nearer, 0x5555u) * 3u),
-      _mm512_permutex2var_ps(b1, lowPairs, b2));
+    // The first four pixels' weights in 256 bits, as in StoreLanes (Gouraud's scan conversion
+    // at 79k triangles 7% faster).
+    const __mmask16 lowWeights = __mmask16(_pdep_u32(nearer, 0x5555u) * 3u);
+    const __m512 low = _mm512_permutex2var_ps(b1, lowPairs, b2);
+    if (nearer <= 0xFu)
+    {
+      _mm256_mask_storeu_ps(
+        weightRow + 2 * column, __mmask8(lowWeights), _mm512_castps512_ps256(low));
+      continue;
+    }
+    _mm512_mask_storeu_ps(weightRow + 2 * column, lowWeights, low);
     if (nearer > 0xFFu)
     {
       _mm512_mask_storeu_ps(weightRow + 2 * column + 16,
@@ -1479,35 +1513,81 @@ SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET void ScanSpan16(const RasterTarg
   }
 }
 
-// ScanTriangleBatch on a CPU that has AVX-512: a triangle's rows eight at a time, both edges of
+// A batch's spans, listed by ScanTriangleBatchAvx512 before any is drawn.
+struct SpanList
+{
+  static constexpr int kCapacity = 512; // a batch of 64 lists about 230 at 79k triangles
+  // A group of eight rows stores eight entries whatever its spans: room past the capacity.
+  static constexpr int kSize = kCapacity + 8;
+  alignas(32) int Row[kSize];
+  alignas(32) int Begin[kSize];
+  alignas(32) int End[kSize];
+  alignas(32) float B1Start[kSize]; // ScanSpan's weights at the span's first centre
+  alignas(32) float B2Start[kSize];
+  alignas(32) int Triangle[kSize]; // its triangle's position in the batch
+  int Count = 0;
+};
+
+// ScanTriangleBatchAvx512's second pass: the listed spans, then an empty list. b1Steps and
+// b2Steps: each triangle's weight steps along a row, in float.
+template <class SetUpOf>
+SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET void DrawSpans(const TriangleBatch& b,
+  const float* b1Steps, const float* b2Steps, SpanList& list, const RasterTarget& target,
+  SetUpOf& setUpOf)
+{
+  for (int i = 0; i < list.Count; ++i)
+  {
+    const int k = list.Triangle[i];
+    const int row = list.Row[i], begin = list.Begin[i], end = list.End[i];
+    target.RowFirst[row] = std::min(target.RowFirst[row], begin);
+    target.RowLast[row] = std::max(target.RowLast[row], end);
+    ScanSpan16(target, row, begin, end, list.B1Start[i], list.B2Start[i],
+      _mm512_set1_ps(b1Steps[k]), _mm512_set1_ps(b2Steps[k]), _mm512_set1_ps(b.Key0[k]),
+      _mm512_set1_ps(b.Key10[k]), _mm512_set1_ps(b.Key20[k]), b.Stored[k],
+      target.StoresAttributes ? &setUpOf(k) : nullptr);
+  }
+  list.Count = 0;
+}
+
+// ScanTriangleBatch on a CPU that has AVX-512, in two passes. The first lists the spans of the
+// batch's triangles of three rows or more: a triangle's rows eight at a time, both edges of
 // each row in lanes by the scalar walk's operations (the lower rows from the bottom corner, the
-// upper ones from the middle corner, selected per lane), then each row's span in ScanSpan16. The
-// scalar form's branches on row and span counts, which vary from triangle to triangle on a fine
-// mesh, become masks. Coverage, keys and weights are those of ScanTriangleBatch bit for bit
-// (Core.KernelEquivalence compares the two; RenderSettings::Instructions).
+// upper ones from the middle corner, selected per lane), the rows that have a span compressed
+// into the list. It branches only on a triangle's row count (in groups of eight), so the long
+// latency chain from a triangle's corners to its columns overlaps from triangle to triangle;
+// drawing each triangle's spans as its rows were found stalled every triangle in turn on a
+// mispredicted branch. It also makes the shading set-up of every triangle that has a span,
+// whose vertex loads then overlap too (lazily, at the first span drawn, 10% slower). The
+// second pass draws the listed spans in ScanSpan16. The z-test makes the drawing order
+// irrelevant. Scan conversion at 79k triangles, 1920x1080, one thread: 9.5% less time than
+// drawing per triangle, with StoreLanes. Coverage, keys and weights are those of
+// ScanTriangleBatch bit for bit (Core.KernelEquivalence compares the two;
+// RenderSettings::Instructions).
 template <class SetUpOf>
 SCANSHADE_AVX512_TARGET void ScanTriangleBatchAvx512(
-  const TriangleBatch& b, const RasterTarget& target, SetUpOf& setUpOf)
+  const TriangleBatch& b, SpanList& list, const RasterTarget& target, SetUpOf& setUpOf)
 {
+  alignas(64) float b1Steps[TriangleBatch::kSize], b2Steps[TriangleBatch::kSize];
   const __m512d half = _mm512_set1_pd(0.5);
   const __m512d width = _mm512_set1_pd(double(target.Width));
   const __m256i laneRows = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
-  alignas(32) int begins[8], ends[8];
-  alignas(32) float b1Starts[8], b2Starts[8];
+  list.Count = 0;
   for (int k = 0; k < b.Count; ++k)
   {
-    const int rowBottom = b.RowBottom[k], rowTop = b.RowTop[k];
-    if (!b.Live[k] || rowBottom >= rowTop)
-    {
-      continue;
-    }
+    b1Steps[k] = static_cast<float>(b.B1x[k]);
+    b2Steps[k] = static_cast<float>(b.B2x[k]);
+    const int rowBottom = b.RowBottom[k];
+    // A triangle that is not Live has no rows (and may have NaN edges).
+    const int rowTop = b.Live[k] ? b.RowTop[k] : rowBottom;
     if (rowTop - rowBottom <= 2)
     {
-      // One or two rows (most triangles of a mesh finer than the pixels): the scalar walk costs
-      // less than setting up the lanes. Scan conversion at 1.3M triangles, 1920x1080, one
-      // thread: 18.8 ms scalar, 20.6 ms with lanes from two rows on, 18.5 ms from three; at 79k,
-      // lanes from four rows on lost most of the gain of lanes from three.
-      ScanBatchedTriangle(b, k, target, setUpOf);
+      // One or two rows (most triangles of a mesh finer than the pixels): the scalar walk,
+      // drawing at once, costs less. Scan conversion at 1.3M triangles, 1920x1080, one thread:
+      // 20% less time than listing them; at 79k, 2.5% more (4% less from one row).
+      if (rowBottom < rowTop)
+      {
+        ScanBatchedTriangle(b, k, target, setUpOf);
+      }
       continue;
     }
     const bool left = b.Left[k];
@@ -1521,13 +1601,14 @@ SCANSHADE_AVX512_TARGET void ScanTriangleBatchAvx512(
     const __m512d b2x = _mm512_set1_pd(b.B2x[k]), b2y = _mm512_set1_pd(b.B2y[k]);
     const __m256i middleRow = _mm256_set1_epi32(b.RowMiddle[k]);
     const __m256i topRow = _mm256_set1_epi32(rowTop);
-    const __m512 b1Step = _mm512_set1_ps(static_cast<float>(b.B1x[k]));
-    const __m512 b2Step = _mm512_set1_ps(static_cast<float>(b.B2x[k]));
-    const __m512 k0 = _mm512_set1_ps(b.Key0[k]);
-    const __m512 k10 = _mm512_set1_ps(b.Key10[k]), k20 = _mm512_set1_ps(b.Key20[k]);
-    const std::uint32_t stored = b.Stored[k];
+    const __m256i triangle = _mm256_set1_epi32(k);
+    unsigned listed = 0;
     for (int first = rowBottom; first < rowTop; first += 8)
     {
+      if (list.Count > SpanList::kCapacity - 8)
+      {
+        DrawSpans(b, b1Steps, b2Steps, list, target, setUpOf);
+      }
       const __m256i rows = _mm256_add_epi32(_mm256_set1_epi32(first), laneRows);
       const __mmask8 lower = _mm256_cmplt_epi32_mask(rows, middleRow);
       const __m512d y = _mm512_add_pd(_mm512_cvtepi32_pd(rows), half);
@@ -1540,33 +1621,35 @@ SCANSHADE_AVX512_TARGET void ScanTriangleBatchAvx512(
         _mm512_add_pd(bottomX, _mm512_mul_pd(_mm512_sub_pd(y, bottomY), longSlope));
       const __m256i begin = FirstCentresAtOrAfter8(left ? xShort : xLong, width);
       const __m256i end = FirstCentresAtOrAfter8(left ? xLong : xShort, width);
-      unsigned spans =
+      const __mmask8 spans =
         _mm256_mask_cmplt_epi32_mask(_mm256_cmplt_epi32_mask(rows, topRow), begin, end);
-      if (spans == 0)
-      {
-        continue;
-      }
       // ScanSpan's weights at each span's first centre, in double and rounded to float.
       const __m512d dy = _mm512_sub_pd(y, originY);
       const __m512d dx = _mm512_sub_pd(_mm512_add_pd(_mm512_cvtepi32_pd(begin), half), originX);
-      _mm256_store_ps(
-        b1Starts, _mm512_cvtpd_ps(_mm512_add_pd(_mm512_mul_pd(b1x, dx), _mm512_mul_pd(b1y, dy))));
-      _mm256_store_ps(
-        b2Starts, _mm512_cvtpd_ps(_mm512_add_pd(_mm512_mul_pd(b2x, dx), _mm512_mul_pd(b2y, dy))));
-      _mm256_store_si256(reinterpret_cast<__m256i*>(begins), begin);
-      _mm256_store_si256(reinterpret_cast<__m256i*>(ends), end);
-      const TriangleSetup* setUp = target.StoresAttributes ? &setUpOf(k) : nullptr;
-      for (; spans; spans &= spans - 1)
-      {
-        const int lane = __builtin_ctz(spans);
-        const int row = first + lane;
-        target.RowFirst[row] = std::min(target.RowFirst[row], begins[lane]);
-        target.RowLast[row] = std::max(target.RowLast[row], ends[lane]);
-        ScanSpan16(target, first + lane, begins[lane], ends[lane], b1Starts[lane], b2Starts[lane],
-          b1Step, b2Step, k0, k10, k20, stored, setUp);
-      }
+      const __m256 b1Start =
+        _mm512_cvtpd_ps(_mm512_add_pd(_mm512_mul_pd(b1x, dx), _mm512_mul_pd(b1y, dy)));
+      const __m256 b2Start =
+        _mm512_cvtpd_ps(_mm512_add_pd(_mm512_mul_pd(b2x, dx), _mm512_mul_pd(b2y, dy)));
+      // Compressed in registers, stored whole: compressing stores are slow on AMD.
+      const int n = list.Count;
+      _mm256_storeu_si256(
+        reinterpret_cast<__m256i*>(list.Row + n), _mm256_maskz_compress_epi32(spans, rows));
+      _mm256_storeu_si256(
+        reinterpret_cast<__m256i*>(list.Begin + n), _mm256_maskz_compress_epi32(spans, begin));
+      _mm256_storeu_si256(
+        reinterpret_cast<__m256i*>(list.End + n), _mm256_maskz_compress_epi32(spans, end));
+      _mm256_storeu_ps(list.B1Start + n, _mm256_maskz_compress_ps(spans, b1Start));
+      _mm256_storeu_ps(list.B2Start + n, _mm256_maskz_compress_ps(spans, b2Start));
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(list.Triangle + n), triangle);
+      list.Count = n + __builtin_popcount(spans);
+      listed |= spans;
+    }
+    if (target.StoresAttributes && listed)
+    {
+      setUpOf(k);
     }
   }
+  DrawSpans(b, b1Steps, b2Steps, list, target, setUpOf);
 }
 
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ < 13
@@ -1743,6 +1826,9 @@ struct Renderer::Scratch
   std::vector<BumpSetup> BumpSetUps;
   std::vector<std::uint8_t> Shown; // per entry of the band's list: shown, and its flag bits
   std::vector<float> Attributes;   // the band's attribute planes (RasterTarget::Attributes)
+#if SCANSHADE_AVX512_SCAN
+  SpanList Spans; // ScanTriangleBatchAvx512's
+#endif
 };
 
 // The per-pixel kernels. Everything a scene does not need is decided before the pixel loop:
@@ -2612,7 +2698,7 @@ std::size_t Renderer::RasterizeBand(const Frame& f, Scratch& scratch, int band)
 #if SCANSHADE_AVX512_SCAN
     if (f.Avx512Scan)
     {
-      ScanTriangleBatchAvx512(batch, target, setUpOf);
+      ScanTriangleBatchAvx512(batch, scratch.Spans, target, setUpOf);
       batch.Count = 0;
       return;
     }

@@ -177,11 +177,14 @@ int main()
       scene.Bump = trial % 7 == 5 ? &bumps : nullptr;
       settings.TwoSidedLighting = trial % 11 != 6;
       TriangleMesh soup;
-      const int count = 1 + trial % 60;
+      // Every tenth soup has 200 large triangles: the AVX-512 build lists more spans for a
+      // batch than its list holds and draws them in several goes.
+      const bool crowded = trial % 10 == 9;
+      const int count = crowded ? 200 : 1 + trial % 60;
       const bool twice = trial % 3 == 0;
       for (int t = 0; t < count; ++t)
       {
-        const double size = std::pow(10.0, scale(random) - 2.5);
+        const double size = std::pow(10.0, (crowded ? 3 : scale(random)) - 2.5);
         const glm::dvec3 centre(unit(random), unit(random), 0.5 * unit(random));
         const auto first = static_cast<std::uint32_t>(soup.Points.size());
         for (int k = 0; k < 3; ++k)
