@@ -839,10 +839,13 @@ struct TriangleSetup
 {
   float Q1, Q2; // 1/w at corners 1 and 2: perspective weights
   float Sign;   // -1: back-facing under two-sided lighting
+  // Each corner's (or step's) position and normal together, as a ShadingVertex holds them: the
+  // AVX-512 set-up makes each pair in one register.
   struct PhongPart
   {
-    glm::vec3 N0, N10, N20; // normals, flipped when back-facing
-    glm::vec3 P0, P10, P20; // eye-relative positions
+    glm::vec3 P0, N0;   // eye-relative position, normal (flipped when back-facing)
+    glm::vec3 P10, N10; // their steps to corner 1
+    glm::vec3 P20, N20; // and to corner 2
   };
   struct GouraudPart
   {
@@ -1549,9 +1552,9 @@ SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET void DrawSpans(const TriangleBat
 // drawing per triangle, with StoreLanes. Coverage, keys and weights are those of
 // ScanTriangleBatch bit for bit (Core.KernelEquivalence compares the two;
 // RenderSettings::Instructions).
-template <class SetUpOf>
-SCANSHADE_AVX512_TARGET void ScanTriangleBatchAvx512(
-  const TriangleBatch& b, SpanList& list, const RasterTarget& target, SetUpOf& setUpOf)
+template <class SetUpOf, class SetUpNow>
+SCANSHADE_AVX512_TARGET void ScanTriangleBatchAvx512(const TriangleBatch& b, SpanList& list,
+  const RasterTarget& target, SetUpOf& setUpOf, SetUpNow& setUpNow)
 {
   alignas(64) float b1Steps[TriangleBatch::kSize], b2Steps[TriangleBatch::kSize];
   const __m512d half = _mm512_set1_pd(0.5);
@@ -1632,7 +1635,7 @@ SCANSHADE_AVX512_TARGET void ScanTriangleBatchAvx512(
     }
     if (target.StoresAttributes && listed)
     {
-      setUpOf(k);
+      setUpNow(k);
     }
   }
   DrawSpans(b, b1Steps, b2Steps, list, target, setUpOf);
@@ -2722,6 +2725,41 @@ std::size_t Renderer::RasterizeBand(const Frame& f, Scratch& scratch, int band)
     }
     return batch.SetUp[k];
   };
+#if SCANSHADE_AVX512_SCAN
+  // SetUpUnclippedPhong in AVX-512, for scan conversion's first pass: a corner's position and
+  // normal in one register, multiplied by (1, 1, 1, sign, sign, sign) (x 1 is exact), so the
+  // same values as glm's component by component, in a sixth of the instructions.
+  static_assert(sizeof(ShadingVertex) == 6 * sizeof(float) &&
+      offsetof(ShadingVertex, Normal) == 3 * sizeof(float),
+    "a vertex's position, then its normal");
+  static_assert(offsetof(TriangleSetup::PhongPart, N0) == 3 * sizeof(float) &&
+      offsetof(TriangleSetup::PhongPart, P10) == 6 * sizeof(float) &&
+      offsetof(TriangleSetup::PhongPart, P20) == 12 * sizeof(float) &&
+      offsetof(TriangleSetup::PhongPart, N20) == 15 * sizeof(float),
+    "each position next to its normal");
+  const bool twoSided = f.Settings->TwoSidedLighting;
+  const ShadingVertex* const shading = this->VertexShading.data();
+  const RasterVertex* const raster = this->VertexRaster.data();
+  auto setUpNow = [&](int k) SCANSHADE_INLINE_LAMBDA SCANSHADE_AVX512_TARGET
+  {
+    const std::uint32_t stored = batch.Stored[k];
+    const glm::u32vec3& tri = mesh.Triangles[order[stored & kIdBits]];
+    TriangleSetup& s = batch.SetUp[k];
+    s.Q1 = raster[tri[1]].Key;
+    s.Q2 = raster[tri[2]].Key;
+    s.Sign = twoSided && (stored & kBackFacingBit) != 0 ? -1.0f : 1.0f;
+    const __m256 signs = _mm256_setr_ps(1.0f, 1.0f, 1.0f, s.Sign, s.Sign, s.Sign, 1.0f, 1.0f);
+    const __mmask8 six = 0x3F;
+    auto corner = [&](int c) SCANSHADE_INLINE_LAMBDA SCANSHADE_AVX512_TARGET
+    { return _mm256_mul_ps(_mm256_maskz_loadu_ps(six, &shading[tri[c]]), signs); };
+    const __m256 first = corner(0);
+    float* const phong = &s.Phong.P0.x;
+    _mm256_mask_storeu_ps(phong, six, first);
+    _mm256_mask_storeu_ps(phong + 6, six, _mm256_sub_ps(corner(1), first));
+    _mm256_mask_storeu_ps(phong + 12, six, _mm256_sub_ps(corner(2), first));
+    batch.HasSetUp[k] = true;
+  };
+#endif
   auto flush = [&]()
   {
     SetUpTriangleBatch(batch, rowBegin, rowEnd);
@@ -2729,7 +2767,7 @@ std::size_t Renderer::RasterizeBand(const Frame& f, Scratch& scratch, int band)
 #if SCANSHADE_AVX512_SCAN
     if (f.Avx512Scan)
     {
-      ScanTriangleBatchAvx512(batch, scratch.Spans, target, setUpOf);
+      ScanTriangleBatchAvx512(batch, scratch.Spans, target, setUpOf, setUpNow);
       batch.Count = 0;
       return;
     }
