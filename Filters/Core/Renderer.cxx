@@ -1561,6 +1561,16 @@ SCANSHADE_AVX512_TARGET void ScanTriangleBatchAvx512(const TriangleBatch& b, Spa
   const __m512d width = _mm512_set1_pd(double(target.Width));
   const __m256i laneRows = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
   list.Count = 0;
+  // Which triangles the scalar walk draws: those of one or two rows, or of one row only where
+  // the batch's triangles average three rows or more (a mesh about as fine as the pixels). Scan
+  // conversion at 79k triangles, 1920x1080, 2-3% faster; at 1.3M, where most triangles have one
+  // row or two, the same.
+  int rowsOfBatch = 0;
+  for (int k = 0; k < b.Count; ++k)
+  {
+    rowsOfBatch += b.RowTop[k] - b.RowBottom[k];
+  }
+  const int scalarRows = rowsOfBatch >= 3 * b.Count ? 1 : 2;
   for (int k = 0; k < b.Count; ++k)
   {
     b1Steps[k] = static_cast<float>(b.B1x[k]);
@@ -1568,11 +1578,11 @@ SCANSHADE_AVX512_TARGET void ScanTriangleBatchAvx512(const TriangleBatch& b, Spa
     const int rowBottom = b.RowBottom[k];
     // A triangle that is not Live has no rows (and may have NaN edges).
     const int rowTop = b.Live[k] ? b.RowTop[k] : rowBottom;
-    if (rowTop - rowBottom <= 2)
+    if (rowTop - rowBottom <= scalarRows)
     {
-      // One or two rows (most triangles of a mesh finer than the pixels): the scalar walk,
-      // drawing at once, costs less. Scan conversion at 1.3M triangles, 1920x1080, one thread:
-      // 20% less time than listing them; at 79k, 2.5% more (4% less from one row).
+      // Few rows (most triangles of a mesh finer than the pixels): the scalar walk, drawing at
+      // once, costs less. Scan conversion at 1.3M triangles, 1920x1080, one thread: 20% less
+      // time than listing those of two rows; at 79k, 2.5% more (4% less for one row).
       if (rowBottom < rowTop)
       {
         ScanBatchedTriangle(b, k, target, setUpOf);
