@@ -859,6 +859,11 @@ struct TriangleSetup
     float Intensity; // flat
   };
 };
+static_assert(offsetof(TriangleSetup::PhongPart, N0) == 3 * sizeof(float) &&
+    offsetof(TriangleSetup::PhongPart, P10) == 6 * sizeof(float) &&
+    offsetof(TriangleSetup::PhongPart, P20) == 12 * sizeof(float) &&
+    offsetof(TriangleSetup::PhongPart, N20) == 15 * sizeof(float),
+  "each position next to its normal (Kernels::SetUpUnclippedPhongAvx512)");
 static_assert(offsetof(TriangleSetup, Gouraud) + sizeof(TriangleSetup::GouraudPart) <= 32,
   "flat and Gouraud read a set-up's first 32 bytes (the prefetch in ShadeRows)");
 // How many pixels ahead shading asks for a pixel's set-up (16 and 32 measured alike).
@@ -912,8 +917,9 @@ SCANSHADE_ALWAYS_INLINE PhongSample PhongAt(
 // weights each pixel's interpolated normal and eye-relative position, in six planes over the
 // band's rows (the task's own, which shades the band next): scan conversion has the triangle's
 // set-up at hand when it stores a pixel, where shading gathered each pixel's set-up at random
-// (a fifth of a 79k-triangle frame). They are what shading computes from the weights, by the
-// same operations, so the images are the same; a pixel drawn again stores them again.
+// (a fifth of a 79k-triangle frame). They are what shading computed from the weights, by the
+// same operations, so the images are the same (but for a normal that cancels, which the
+// vector path leaves for shading to replace); a pixel drawn again stores them again.
 struct AttributePlanes
 {
   float* Plane[6]; // n.x, n.y, n.z, p.x, p.y, p.z; row r, column c at (r - FirstRow) Width + c
@@ -1118,8 +1124,9 @@ struct TriangleBatch
   int RowBottom[kSize], RowMiddle[kSize], RowTop[kSize];
   bool Live[kSize], Left[kSize];
   std::uint32_t Stored[kSize];
-  // Where scan conversion stores attributes: each triangle's shading set-up, made at its first
-  // span (most triangles of a fine mesh have none).
+  // Where scan conversion stores attributes: each triangle's shading set-up, made by the
+  // AVX-512 build as it lists the triangle's spans, else at its first span (only triangles that
+  // have a span are set up).
   TriangleSetup SetUp[kSize];
   bool HasSetUp[kSize];
   int Count = 0;
@@ -1379,10 +1386,12 @@ SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET void StoreLanes(
   _mm512_mask_storeu_epi32(to, mask, v);
 }
 
-// ClampWeight lane by lane, w > 0 ? (w < high ? w : high) : 0 (NaN giving 0), for high >= 0:
-// vmaxps(w, 0) is w > 0 ? w : +0 (its second operand for NaN and for zeros), and vminps(m, high)
-// is m < high ? m : high, which for m = +0 is +0 unless high is +0 too. Two instructions of
-// short latency instead of two comparisons and two blends: scan conversion 4.5% faster.
+// ClampWeight lane by lane, w > 0 ? (w < high ? w : high) : 0 (NaN giving 0), for high > 0 or
+// high = +0 (1 and 1 - wx are; 1 - 1 is +0 when rounding to nearest): vmaxps(w, 0) is w > 0 ?
+// w : +0 (its second operand for NaN and for zeros), and vminps(m, high) is m < high ? m : high,
+// which for m = +0 is high, +0 too, when high is +0 (it would be -0 for high = -0). Two
+// instructions of short latency instead of two comparisons and two blends: scan conversion
+// 4.5% faster.
 SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET __m512 ClampWeights(__m512 w, __m512 high)
 {
   return _mm512_min_ps(_mm512_max_ps(w, _mm512_setzero_ps()), high);
@@ -1505,9 +1514,9 @@ SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET void ScanSpan16(const RasterTarg
 // A batch's spans, listed by ScanTriangleBatchAvx512 before any is drawn.
 struct SpanList
 {
-  static constexpr int kCapacity = 512; // a batch of 64 lists about 230 at 79k triangles
-  // A group of eight rows stores eight entries whatever its spans: room past the capacity.
-  static constexpr int kSize = kCapacity + 8;
+  // A batch of 64 lists about 215 at 79k triangles. A group of eight rows stores eight entries
+  // whatever its spans, so the list is drawn first when fewer than eight are free.
+  static constexpr int kSize = 512;
   alignas(32) int Row[kSize];
   alignas(32) int Begin[kSize];
   alignas(32) int End[kSize];
@@ -1539,11 +1548,11 @@ SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET void DrawSpans(const TriangleBat
 }
 
 // ScanTriangleBatch on a CPU that has AVX-512, in two passes. The first lists the spans of the
-// batch's triangles of three rows or more: a triangle's rows eight at a time, both edges of
-// each row in lanes by the scalar walk's operations (the lower rows from the bottom corner, the
-// upper ones from the middle corner, selected per lane), the rows that have a span compressed
-// into the list. It branches only on a triangle's row count (in groups of eight), so the long
-// latency chain from a triangle's corners to its columns overlaps from triangle to triangle;
+// batch's triangles of more rows than the scalar walk takes: a triangle's rows eight at a time,
+// both edges of each row in lanes by the scalar walk's operations (the lower rows from the bottom
+// corner, the upper ones from the middle corner, selected per lane), the rows that have a span
+// compressed into the list. It branches only on a triangle's row count (in groups of eight), so the
+// long latency chain from a triangle's corners to its columns overlaps from triangle to triangle;
 // drawing each triangle's spans as its rows were found stalled every triangle in turn on a
 // mispredicted branch. It also makes the shading set-up of every triangle that has a span,
 // whose vertex loads then overlap too (lazily, at the first span drawn, 10% slower). The
@@ -1604,7 +1613,7 @@ SCANSHADE_AVX512_TARGET void ScanTriangleBatchAvx512(const TriangleBatch& b, Spa
     unsigned listed = 0;
     for (int first = rowBottom; first < rowTop; first += 8)
     {
-      if (list.Count > SpanList::kCapacity - 8)
+      if (list.Count > SpanList::kSize - 8)
       {
         DrawSpans(b, b1Steps, b2Steps, list, target, setUpOf);
       }
@@ -1983,10 +1992,43 @@ struct Renderer::Kernels
       &c.Self->VertexShading[tri[2]] };
     s.Q1 = c.Self->VertexRaster[tri[1]].Key;
     s.Q2 = c.Self->VertexRaster[tri[2]].Key;
-    const bool backFacing = c.F->Settings->TwoSidedLighting && (stored & kBackFacingBit) != 0;
-    s.Sign = backFacing ? -1.0f : 1.0f;
+    s.Sign = UnclippedSign(c, stored);
     SetUpPhongPart(v, s.Sign, s.Phong);
   }
+
+  // An unclipped triangle's normals are flipped under two-sided lighting when it is wound
+  // clockwise in the image (the visibility-buffer entry's flag): -1, else 1.
+  static float UnclippedSign(const Context& c, std::uint32_t stored)
+  {
+    return c.F->Settings->TwoSidedLighting && (stored & kBackFacingBit) != 0 ? -1.0f : 1.0f;
+  }
+
+#if SCANSHADE_AVX512_SCAN
+  // SetUpUnclippedPhong in AVX-512, for the AVX-512 scan conversion's first pass: a corner's
+  // position and normal in one register, multiplied by (1, 1, 1, sign, sign, sign) (times one is
+  // exact), so the values glm computes component by component, in a sixth of the instructions.
+  SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET static void SetUpUnclippedPhongAvx512(
+    const Context& c, std::uint32_t stored, TriangleSetup& s)
+  {
+    static_assert(sizeof(ShadingVertex) == 6 * sizeof(float) &&
+        offsetof(ShadingVertex, Normal) == 3 * sizeof(float),
+      "a vertex's position, then its normal");
+    const glm::u32vec3& tri = c.Mesh->Triangles[c.Triangles[stored & kIdBits]];
+    const ShadingVertex* const shading = c.Self->VertexShading.data();
+    s.Q1 = c.Self->VertexRaster[tri[1]].Key;
+    s.Q2 = c.Self->VertexRaster[tri[2]].Key;
+    s.Sign = UnclippedSign(c, stored);
+    const __m256 signs = _mm256_setr_ps(1.0f, 1.0f, 1.0f, s.Sign, s.Sign, s.Sign, 1.0f, 1.0f);
+    const __mmask8 six = 0x3F;
+    auto corner = [&](int k) SCANSHADE_INLINE_LAMBDA SCANSHADE_AVX512_TARGET
+    { return _mm256_mul_ps(_mm256_maskz_loadu_ps(six, &shading[tri[k]]), signs); };
+    const __m256 first = corner(0);
+    float* const phong = reinterpret_cast<float*>(&s.Phong);
+    _mm256_mask_storeu_ps(phong, six, first);
+    _mm256_mask_storeu_ps(phong + 6, six, _mm256_sub_ps(corner(1), first));
+    _mm256_mask_storeu_ps(phong + 12, six, _mm256_sub_ps(corner(2), first));
+  }
+#endif
 
   // Background: no facet covers these pixels of the output.
   static void FillBackground(const Context& c, std::size_t begin, std::size_t end)
@@ -2230,8 +2272,7 @@ struct Renderer::Kernels
       {
         continue;
       }
-      const bool backFacing = c.F->Settings->TwoSidedLighting && (stored & kBackFacingBit) != 0;
-      const glm::vec3 facet = (backFacing ? -1.0f : 1.0f) *
+      const glm::vec3 facet = UnclippedSign(c, stored) *
         c.F->WorldFacetNormal(c.Mesh->Triangles[c.Triangles[stored & kIdBits]]);
       for (int k = 0; k < 3; ++k)
       {
@@ -2290,7 +2331,8 @@ struct Renderer::Kernels
       }
       // StoreAttributes16 leaves a normal that cancels as it is: here, as PhongAt does, the
       // facet normal replaces it, flipped for a back face under two-sided lighting. glm::dot(n,
-      // n) is (x x + y y) + z z. A clipped piece's normals were made whole as they were stored.
+      // n) is (x x + y y) + z z. The scalar walk's and clipped pieces' normals were made whole as
+      // they were stored (a zero facet normal tested again is replaced by itself).
       const __m512 length2 = _mm512_add_ps(
         _mm512_add_ps(_mm512_mul_ps(normal[0], normal[0]), _mm512_mul_ps(normal[1], normal[1])),
         _mm512_mul_ps(normal[2], normal[2]));
@@ -2736,38 +2778,14 @@ std::size_t Renderer::RasterizeBand(const Frame& f, Scratch& scratch, int band)
     return batch.SetUp[k];
   };
 #if SCANSHADE_AVX512_SCAN
-  // SetUpUnclippedPhong in AVX-512, for scan conversion's first pass: a corner's position and
-  // normal in one register, multiplied by (1, 1, 1, sign, sign, sign) (x 1 is exact), so the
-  // same values as glm's component by component, in a sixth of the instructions.
-  static_assert(sizeof(ShadingVertex) == 6 * sizeof(float) &&
-      offsetof(ShadingVertex, Normal) == 3 * sizeof(float),
-    "a vertex's position, then its normal");
-  static_assert(offsetof(TriangleSetup::PhongPart, N0) == 3 * sizeof(float) &&
-      offsetof(TriangleSetup::PhongPart, P10) == 6 * sizeof(float) &&
-      offsetof(TriangleSetup::PhongPart, P20) == 12 * sizeof(float) &&
-      offsetof(TriangleSetup::PhongPart, N20) == 15 * sizeof(float),
-    "each position next to its normal");
-  const bool twoSided = f.Settings->TwoSidedLighting;
-  const ShadingVertex* const shading = this->VertexShading.data();
-  const RasterVertex* const raster = this->VertexRaster.data();
+  // The AVX-512 scan conversion's first pass sets up the triangles it lists spans of.
   auto setUpNow = [&](int k) SCANSHADE_INLINE_LAMBDA SCANSHADE_AVX512_TARGET
   {
-    const std::uint32_t stored = batch.Stored[k];
-    const glm::u32vec3& tri = mesh.Triangles[order[stored & kIdBits]];
-    TriangleSetup& s = batch.SetUp[k];
-    s.Q1 = raster[tri[1]].Key;
-    s.Q2 = raster[tri[2]].Key;
-    s.Sign = twoSided && (stored & kBackFacingBit) != 0 ? -1.0f : 1.0f;
-    const __m256 signs = _mm256_setr_ps(1.0f, 1.0f, 1.0f, s.Sign, s.Sign, s.Sign, 1.0f, 1.0f);
-    const __mmask8 six = 0x3F;
-    auto corner = [&](int c) SCANSHADE_INLINE_LAMBDA SCANSHADE_AVX512_TARGET
-    { return _mm256_mul_ps(_mm256_maskz_loadu_ps(six, &shading[tri[c]]), signs); };
-    const __m256 first = corner(0);
-    float* const phong = &s.Phong.P0.x;
-    _mm256_mask_storeu_ps(phong, six, first);
-    _mm256_mask_storeu_ps(phong + 6, six, _mm256_sub_ps(corner(1), first));
-    _mm256_mask_storeu_ps(phong + 12, six, _mm256_sub_ps(corner(2), first));
-    batch.HasSetUp[k] = true;
+    if (!batch.HasSetUp[k])
+    {
+      Kernels::SetUpUnclippedPhongAvx512(context, batch.Stored[k], batch.SetUp[k]);
+      batch.HasSetUp[k] = true;
+    }
   };
 #endif
   auto flush = [&]()

@@ -228,6 +228,53 @@ int main()
     }
   }
   CHECK(soups == 300 && tied > 50);
+  // Tall strips side by side, front and back faces, every span visible, some normals zero: the
+  // AVX-512 span list fills up in the middle of a triangle whose set-up is not yet made, and
+  // the spans it then draws show (in the crowded soups they are drawn over).
+  {
+    TriangleMesh strips;
+    const int columns = 30;
+    for (int t = 0; t < columns; ++t)
+    {
+      const double xa = -1.3 + 2.6 * t / columns, xb = -1.3 + 2.6 * (t + 1) / columns;
+      const auto first = static_cast<std::uint32_t>(strips.Points.size());
+      for (const glm::dvec3& p : { glm::dvec3(xa, -1.0, 0.0), glm::dvec3(xb, -1.0, 0.1),
+             glm::dvec3(xb, 1.0, 0.2), glm::dvec3(xa, 1.0, 0.1) })
+      {
+        strips.Points.push_back(p);
+        strips.Normals.push_back(t % 5 == 2 ? glm::vec3(0.0f) : glm::vec3(0.3f, 0.2f, 1.0f));
+      }
+      if (t % 2 == 0)
+      {
+        strips.Triangles.emplace_back(first, first + 1, first + 2);
+        strips.Triangles.emplace_back(first, first + 2, first + 3);
+      }
+      else // back faces
+      {
+        strips.Triangles.emplace_back(first, first + 2, first + 1);
+        strips.Triangles.emplace_back(first, first + 3, first + 2);
+      }
+    }
+    Scene scene;
+    scene.Mesh = &strips;
+    scene.View.Position = glm::dvec3(0, 0, 3);
+    scene.View.ViewDirection = glm::dvec3(0, 0, -1);
+    scene.View.Parallel = true;
+    scene.View.WorldToClip = glm::ortho(-1.3, 1.3, -1.0, 1.0, 1.0, 5.0) *
+      glm::lookAt(glm::dvec3(0, 0, 3), glm::dvec3(0.0), glm::dvec3(0, 1, 0));
+    Light light;
+    scene.Lights = { light };
+    RenderSettings settings;
+    settings.Width = 61;
+    settings.Height = 47;
+    settings.TwoSidedLighting = true;
+    FrameBuffer chosen, portable;
+    Renderer().Render(scene, settings, chosen);
+    settings.Instructions = InstructionLimit::SSE2;
+    Renderer().Render(scene, settings, portable);
+    CHECK(SameBits(chosen, portable));
+    CHECK(std::count(chosen.Mask.begin(), chosen.Mask.end(), 1) > 61 * 40);
+  }
   std::cout << compared << " scenes compared, specialised against general kernel, and lighting on "
             << Renderer::LightingInstructions() << " against AVX2 and SSE2; " << soups
             << " triangle soups scan-converted on " << Renderer::ScanInstructions()
