@@ -1555,12 +1555,12 @@ SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET void DrawSpans(const TriangleBat
 // long latency chain from a triangle's corners to its columns overlaps from triangle to triangle;
 // drawing each triangle's spans as its rows were found stalled every triangle in turn on a
 // mispredicted branch. It also makes the shading set-up of every triangle that has a span,
-// whose vertex loads then overlap too (lazily, at the first span drawn, 10% slower). The
-// second pass draws the listed spans in ScanSpan16. The z-test makes the drawing order
-// irrelevant. Scan conversion at 79k triangles, 1920x1080, one thread: 9.5% less time than
-// drawing per triangle, with StoreLanes. Coverage, keys and weights are those of
-// ScanTriangleBatch bit for bit (Core.KernelEquivalence compares the two;
-// RenderSettings::Instructions).
+// whose vertex loads then overlap too (made lazily at the first span drawn, scan conversion
+// took 6-10% longer). The second pass draws the listed spans in ScanSpan16. The z-test makes
+// the drawing order irrelevant. 79k triangles, 1920x1080, one thread, with StoreLanes: scan
+// conversion 4.92 -> 4.33 ms (minima), the frame 8.02 -> 7.26 ms (medians), 10 alternating
+// rounds. Coverage, keys and weights are those of ScanTriangleBatch bit for bit
+// (Core.KernelEquivalence compares the two; RenderSettings::Instructions).
 template <class SetUpOf, class SetUpNow>
 SCANSHADE_AVX512_TARGET void ScanTriangleBatchAvx512(const TriangleBatch& b, SpanList& list,
   const RasterTarget& target, SetUpOf& setUpOf, SetUpNow& setUpNow)
