@@ -22,6 +22,7 @@
 #include <climits>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <memory>
 #include <numeric>
 #include <vector>
@@ -44,24 +45,41 @@ using HH = OpenMesh::HalfedgeHandle;
 using VH = OpenMesh::VertexHandle;
 using FH = OpenMesh::FaceHandle;
 
-// Unit vector of v, or (0,0,0) when v has no usable length (zero, denormal-tiny or overflowed):
-// the one place where a normal is normalised, so no NaN can ever leave it.
+// Unit vector of v, or (0,0,0) when v has no usable length (zero, components all subnormal, or
+// overflowed): the one place where a normal is normalised, so no NaN can ever leave it. Where
+// |v|^2 underflows (|v| below about 1e-154) it is subnormal or zero and its square root has
+// lost digits (v / |v| came out 1.0008 long), so v is first scaled by its largest component;
+// every other v takes the plain division, whose results are unchanged.
 inline Vec3 SafeNormalize(const Vec3& v, double* length = nullptr)
 {
-  const double len = v.norm();
+  const double length2 = v.sqrnorm();
+  double len = std::sqrt(length2);
+  Vec3 unit(0.0, 0.0, 0.0);
+  if (length2 >= std::numeric_limits<double>::min() && std::isfinite(length2))
+  {
+    unit = v / len;
+  }
+  else
+  {
+    const double largest = std::max({ std::abs(v[0]), std::abs(v[1]), std::abs(v[2]) });
+    if (largest >= std::numeric_limits<double>::min() && std::isfinite(largest) &&
+      std::isfinite(length2))
+    {
+      const Vec3 scaled = v / largest; // its largest component is +-1
+      const double scaledLength = scaled.norm();
+      unit = scaled / scaledLength;
+      len = scaledLength * largest;
+    }
+    else
+    {
+      len = 0.0;
+    }
+  }
   if (length)
   {
     *length = len;
   }
-  if (len > 0.0 && std::isfinite(len))
-  {
-    return v / len;
-  }
-  if (length)
-  {
-    *length = 0.0;
-  }
-  return Vec3(0.0, 0.0, 0.0);
+  return unit;
 }
 
 // Sum of (p_i - p_0) x (p_{i+1} - p_0) over the fan of a polygon: twice its area times its unit

@@ -802,6 +802,25 @@ void TestRobustness()
       CHECK(Norm(n3) == 0.0 || std::fabs(Norm(n3) - 1.0) < 1e-6, "point 3: |n| = %g", Norm(n3));
     }
   }
+  // Tiny triangles, whose area vector's squared length underflows (|n|^2 about 1e-320 and
+  // 1e-400): unit normals, +z, whatever the weighting (the fuzzer found 1.0008 long ones).
+  for (double side : { 1e-80, 1e-100 })
+  {
+    auto in = MakeMesh({ { 0, 0, 0 }, { side, 0, 0 }, { 0, side, 0 } }, { { 0, 1, 2 } });
+    for (int w = vtkBoundaryAwareNormals::UNWEIGHTED; w <= vtkBoundaryAwareNormals::ANGLE; ++w)
+    {
+      int errors = 0;
+      auto out = Run(
+        in, [&](vtkBoundaryAwareNormals* f) { f->SetWeighting(w); }, &errors);
+      CHECK(errors == 0 && out->GetNumberOfPoints() == 3, "side %g: %d errors", side, errors);
+      for (vtkIdType i = 0; i < 3; ++i)
+      {
+        const Vec v = PointNormal(out, i);
+        CHECK(v == Vec({ 0, 0, 1 }), "side %g, weighting %d: point %lld normal (%.9g %.9g %.9g)",
+          side, w, (long long)i, v[0], v[1], v[2]);
+      }
+    }
+  }
   // A mesh of nothing but degenerate triangles.
   {
     auto in = MakeMesh(
