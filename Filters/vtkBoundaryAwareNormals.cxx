@@ -53,26 +53,22 @@ using FH = OpenMesh::FaceHandle;
 inline Vec3 SafeNormalize(const Vec3& v, double* length = nullptr)
 {
   const double length2 = v.sqrnorm();
-  double len = std::sqrt(length2);
+  double len = 0.0;
   Vec3 unit(0.0, 0.0, 0.0);
   if (length2 >= std::numeric_limits<double>::min() && std::isfinite(length2))
   {
+    len = std::sqrt(length2);
     unit = v / len;
   }
-  else
+  else if (std::isfinite(length2))
   {
     const double largest = std::max({ std::abs(v[0]), std::abs(v[1]), std::abs(v[2]) });
-    if (largest >= std::numeric_limits<double>::min() && std::isfinite(largest) &&
-      std::isfinite(length2))
+    if (largest >= std::numeric_limits<double>::min())
     {
       const Vec3 scaled = v / largest; // its largest component is +-1
       const double scaledLength = scaled.norm();
       unit = scaled / scaledLength;
       len = scaledLength * largest;
-    }
-    else
-    {
-      len = 0.0;
     }
   }
   if (length)

@@ -1987,13 +1987,22 @@ struct Renderer::Kernels
   SCANSHADE_ALWAYS_INLINE static void SetUpUnclippedPhong(
     const Context& c, std::uint32_t stored, TriangleSetup& s)
   {
-    const glm::u32vec3& tri = c.Mesh->Triangles[c.Triangles[stored & kIdBits]];
+    const glm::u32vec3& tri = SetUpUnclippedWeights(c, stored, s);
     const ShadingVertex* v[3] = { &c.Self->VertexShading[tri[0]], &c.Self->VertexShading[tri[1]],
       &c.Self->VertexShading[tri[2]] };
+    SetUpPhongPart(v, s.Sign, s.Phong);
+  }
+
+  // What both builds of SetUpUnclippedPhong set up before the Phong part: the perspective
+  // weights' 1/w and the sign. Returns the triangle's corners.
+  SCANSHADE_ALWAYS_INLINE static const glm::u32vec3& SetUpUnclippedWeights(
+    const Context& c, std::uint32_t stored, TriangleSetup& s)
+  {
+    const glm::u32vec3& tri = c.Mesh->Triangles[c.Triangles[stored & kIdBits]];
     s.Q1 = c.Self->VertexRaster[tri[1]].Key;
     s.Q2 = c.Self->VertexRaster[tri[2]].Key;
     s.Sign = UnclippedSign(c, stored);
-    SetUpPhongPart(v, s.Sign, s.Phong);
+    return tri;
   }
 
   // An unclipped triangle's normals are flipped under two-sided lighting when it is wound
@@ -2013,11 +2022,8 @@ struct Renderer::Kernels
     static_assert(sizeof(ShadingVertex) == 6 * sizeof(float) &&
         offsetof(ShadingVertex, Normal) == 3 * sizeof(float),
       "a vertex's position, then its normal");
-    const glm::u32vec3& tri = c.Mesh->Triangles[c.Triangles[stored & kIdBits]];
+    const glm::u32vec3& tri = SetUpUnclippedWeights(c, stored, s);
     const ShadingVertex* const shading = c.Self->VertexShading.data();
-    s.Q1 = c.Self->VertexRaster[tri[1]].Key;
-    s.Q2 = c.Self->VertexRaster[tri[2]].Key;
-    s.Sign = UnclippedSign(c, stored);
     const __m256 signs = _mm256_setr_ps(1.0f, 1.0f, 1.0f, s.Sign, s.Sign, s.Sign, 1.0f, 1.0f);
     const __mmask8 six = 0x3F;
     auto corner = [&](int k) SCANSHADE_INLINE_LAMBDA SCANSHADE_AVX512_TARGET
