@@ -64,7 +64,13 @@ const char* ToString(Interpolation interpolation)
 namespace
 {
 
-constexpr std::size_t kChunkSize = 16384;
+// Triangles binned as one unit of work, into bins of their own. 79k triangles made 5 chunks of
+// 16384, which two threads split 3:2; with chunks of 4096 and guided claims (Stage), binning
+// with 2 threads went 0.81 -> 0.61 ms (79k, 1920x1080, medians of 12 alternating runs), and
+// 1.3M triangles (320 chunks, whose bins each band merges in input order) stayed within noise.
+constexpr std::size_t kChunkSize = 4096;
+// The smallest claim of vertices to set up (about 7 us of work here).
+constexpr std::size_t kVertexRun = 1024;
 using Clock = std::chrono::steady_clock;
 
 double Milliseconds(Clock::time_point from, Clock::time_point to)
@@ -207,25 +213,26 @@ namespace
 {
 
 // One stage of a frame over units that the tasks of the frame's one parallel For claim in
-// runs: a quarter of a thread's share, as vtkSMPTools' default grain would make them (fewer
-// claims, and neighbouring bands, which share triangles and vertices, mostly on one thread).
-// A stage whose units differ in cost (bands: a sphere covers ten of 1080p's 17, and the middle
-// ones most) is given their estimated costs instead, and each claim then takes the next units
-// worth a 1/(2 threads) share of what is left, at least one: large runs first and single units
-// at the end, so that the tasks finish closer together than runs of two bands let them.
+// runs. Each claim takes a 1/(2 threads) share of what is left, at least MinimumRun units
+// (guided): large runs first, so that claims are few and neighbouring units (which share
+// triangles and vertices) mostly go to one thread, and small ones at the end, so that the tasks
+// reach the stage's end together. Even runs of a quarter of a thread's share left a task idle
+// for up to one run at every stage's end. A stage whose units differ in cost (bands: a sphere
+// covers ten of 1080p's 17, and the middle ones most) is given their estimated costs instead,
+// and the share is one of the cost left, at least one unit.
 struct Stage
 {
   std::size_t Units;
   std::size_t Threads;
-  std::size_t Run;
-  std::vector<std::size_t> CostBefore; // CostBefore[u]: units [0, u); empty: even runs
+  std::size_t MinimumRun;
+  std::vector<std::size_t> CostBefore; // CostBefore[u]: units [0, u); empty: equal costs
   std::atomic<std::size_t> Next{ 0 };
   alignas(64) std::atomic<std::size_t> Done{ 0 }; // apart from Next: no false sharing
   Clock::time_point Finished;
-  Stage(std::size_t units, std::size_t threads)
+  Stage(std::size_t units, std::size_t threads, std::size_t minimumRun = 1)
     : Units(units)
     , Threads(std::max<std::size_t>(1, threads))
-    , Run(std::max<std::size_t>(1, units / (4 * this->Threads)))
+    , MinimumRun(std::max<std::size_t>(1, minimumRun))
   {
   }
   // The end of the run a claim at begin takes.
@@ -233,7 +240,8 @@ struct Stage
   {
     if (this->CostBefore.empty())
     {
-      return std::min(this->Units, begin + this->Run);
+      const std::size_t share = (this->Units - begin) / (2 * this->Threads);
+      return std::min(this->Units, begin + std::max(this->MinimumRun, share));
     }
     const std::size_t share =
       (this->CostBefore[this->Units] - this->CostBefore[begin]) / (2 * this->Threads);
@@ -407,7 +415,7 @@ bool Renderer::Render(
   // nothing left). Every unit writes its own part of the buffers, whichever thread runs it, so
   // the images do not depend on the schedule.
   const std::size_t threads = std::size_t(this->Threads);
-  Stage vertices(mesh.Points.size(), threads);
+  Stage vertices(mesh.Points.size(), threads, kVertexRun);
   Stage chunks(f.Chunks, threads);
   Stage bands(std::size_t(f.Bands), threads);
   std::once_flag bandsCosted; // the bins' sizes are known only once binning is done
