@@ -3,7 +3,9 @@
 // after a warm-up), their ratio, ScanShade's stages, and a least-squares fit of ScanShade's time
 // against triangles and shaded pixels. Run it under xvfb-run; Testing/Benchmarks/
 // run-render-benchmark.sh runs it with 1 and 2 threads (LP_NUM_THREADS is set to --threads
-// before the first OpenGL context, so llvmpipe gets as many threads as ScanShade).
+// before the first OpenGL context, so llvmpipe gets as many threads as ScanShade). With more
+// than one thread it ends with ScanShade's one thread, on each CPU, against the threads, in
+// alternating blocks (AlternateThreads; --alternate-only runs just that).
 #include "vtkScanlinePolyDataMapper.h"
 
 #include <vtkActor.h>
@@ -26,7 +28,10 @@
 #include <cstring>
 #include <functional>
 #include <string>
+#include <thread>
 #include <vector>
+
+#include <pthread.h>
 
 namespace
 {
@@ -101,12 +106,110 @@ double Fit(const std::vector<Row>& rows, double c[3])
   return total > 0.0 ? 1.0 - residual / total : 1.0;
 }
 
+// The scene both renderers draw: camera, light and material.
+void SetUpScene(vtkRenderer* renderer, vtkActor* actor, int interpolation, double specular)
+{
+  vtkProperty* property = actor->GetProperty();
+  property->SetInterpolation(interpolation);
+  property->SetAmbient(0.1);
+  property->SetDiffuse(0.7);
+  property->SetSpecular(specular);
+  property->SetSpecularPower(30.0);
+  renderer->SetAmbient(1.0, 1.0, 1.0);
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetPosition(0.0, 0.0, 3.3);
+  camera->SetFocalPoint(0.0, 0.0, 0.0);
+  camera->SetViewAngle(30.0);
+  camera->SetClippingRange(1.0, 10.0);
+  vtkNew<vtkLight> light;
+  light->SetLightTypeToSceneLight();
+  light->PositionalOn();
+  light->SetConeAngle(180.0);
+  light->SetPosition(4.0, 4.0, 8.0);
+  renderer->AddLight(light);
+}
+
+// Pins the calling thread to cpu, or lets it run on every CPU where cpu < 0 (threads it starts
+// inherit the set). False where the thread cannot be placed so.
+bool PinTo(int cpu)
+{
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  const int cpus = int(std::thread::hardware_concurrency());
+  for (int c = 0; c < std::max(cpus, 1); ++c)
+    if (cpu < 0 || c == cpu)
+      CPU_SET(c, &set);
+  return pthread_setaffinity_np(pthread_self(), sizeof(set), &set) == 0;
+}
+
+// One thread on each of the first two CPUs against `threads` threads, ScanShade alone, in blocks
+// of frames that alternate within this process. The first frames of a block are dropped: the
+// other blocks evicted its buffers, and after a one-thread block the idle vCPU takes a few
+// frames to run the second thread promptly (frames of 7-8 ms instead of 4.5 at 79k triangles).
+// This VM's vCPUs change speed within seconds, and at times one runs a frame 1.35 times as fast
+// as the other, so a one-thread figure depends on where the thread ran, and the two halves of
+// run-render-benchmark.sh are minutes apart. Against both, the line gives the share of the two
+// vCPUs' summed one-thread rates that the threads deliver: 100% is the best any split of the
+// frame could do on these two CPUs.
+void AlternateThreads(int threads, int frames, const std::vector<int>& resolutions)
+{
+  constexpr int kBlock = 15, kDropped = 5;
+  const int rounds = std::max(1, (frames + kBlock - kDropped - 1) / (kBlock - kDropped));
+  std::printf("ScanShade alone, Phong, 1920x1080: one thread pinned to cpu0, to cpu1, and %d "
+              "threads, in alternating blocks of %d frames (the first %d of each dropped), %d "
+              "rounds, medians of %d frames\n",
+    threads, kBlock, kDropped, rounds, rounds * (kBlock - kDropped));
+  for (int resolution : resolutions)
+  {
+    vtkNew<vtkSphereSource> sphere;
+    sphere->SetThetaResolution(resolution);
+    sphere->SetPhiResolution(resolution);
+    sphere->Update();
+    vtkNew<vtkRenderer> renderer;
+    vtkNew<vtkActor> actor;
+    SetUpScene(renderer, actor, VTK_PHONG, 0.3);
+    // One mapper per variant, so that each keeps its own buffers from frame to frame.
+    std::array<vtkNew<vtkScanlinePolyDataMapper>, 3> mappers;
+    std::array<std::vector<double>, 3> ms;
+    const int cpuOf[3] = { 0, 1, -1 };
+    for (int k = 0; k < 3; ++k)
+    {
+      mappers[k]->SetInputData(sphere->GetOutput());
+      mappers[k]->SetImageSize(1920, 1080);
+      mappers[k]->SetNumberOfThreads(k < 2 ? 1 : threads);
+    }
+    bool pinned = true;
+    for (int round = 0; round < rounds; ++round)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        pinned = PinTo(cpuOf[k]) && pinned;
+        actor->SetMapper(mappers[k]);
+        for (int f = 0; f < kBlock; ++f)
+        {
+          const double t = TimeMs([&]() { mappers[k]->RenderImage(renderer, actor); });
+          if (f >= kDropped)
+            ms[k].push_back(t);
+        }
+      }
+    }
+    PinTo(-1);
+    const double cpu0 = Median(ms[0]), cpu1 = Median(ms[1]), many = Median(ms[2]);
+    const double best = 1.0 / (1.0 / cpu0 + 1.0 / cpu1);
+    std::printf("%-9lld 1 thread: %6.2f ms on cpu0, %6.2f ms on cpu1; %d threads %6.2f ms: "
+                "%.2fx and %.2fx, %.0f%% of the two vCPUs' summed rates (%.2f ms)%s\n",
+      static_cast<long long>(sphere->GetOutput()->GetNumberOfPolys()), cpu0, cpu1, threads, many,
+      cpu0 / many, cpu1 / many, 100.0 * best / many, best,
+      pinned ? "" : " (pinning failed: the one-thread runs went where the system put them)");
+  }
+}
+
 } // namespace
 
 int main(int argc, char* argv[])
 {
   int threads = 2, frames = 20;
-  bool quick = false;
+  bool quick = false, alternateOnly = false;
   for (int i = 1; i < argc; ++i)
   {
     if (!std::strcmp(argv[i], "--threads") && i + 1 < argc)
@@ -115,12 +218,19 @@ int main(int argc, char* argv[])
       frames = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--quick"))
       quick = true;
+    else if (!std::strcmp(argv[i], "--alternate-only"))
+      alternateOnly = true;
   }
   // llvmpipe reads LP_NUM_THREADS when the first context is made: set it first.
   setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 1);
 
   const std::vector<int> resolutions =
     quick ? std::vector<int>{ 200 } : std::vector<int>{ 200, 810 };
+  if (alternateOnly)
+  {
+    AlternateThreads(std::max(threads, 2), frames, resolutions);
+    return 0;
+  }
   const std::vector<std::array<int, 2>> sizes = { { 1920, 1080 }, { 512, 512 } };
   const std::vector<Mode> modes = { { "flat", VTK_FLAT, 0.3 }, { "gouraud", VTK_GOURAUD, 0.3 },
     { "phong", VTK_PHONG, 0.3 }, { "phong ks=0", VTK_PHONG, 0.0 } };
@@ -145,26 +255,7 @@ int main(int argc, char* argv[])
       for (const Mode& mode : modes)
       {
         auto setUp = [&](vtkRenderer* renderer, vtkActor* actor)
-        {
-          vtkProperty* property = actor->GetProperty();
-          property->SetInterpolation(mode.Interpolation);
-          property->SetAmbient(0.1);
-          property->SetDiffuse(0.7);
-          property->SetSpecular(mode.Specular);
-          property->SetSpecularPower(30.0);
-          renderer->SetAmbient(1.0, 1.0, 1.0);
-          vtkCamera* camera = renderer->GetActiveCamera();
-          camera->SetPosition(0.0, 0.0, 3.3);
-          camera->SetFocalPoint(0.0, 0.0, 0.0);
-          camera->SetViewAngle(30.0);
-          camera->SetClippingRange(1.0, 10.0);
-          vtkNew<vtkLight> light;
-          light->SetLightTypeToSceneLight();
-          light->PositionalOn();
-          light->SetConeAngle(180.0);
-          light->SetPosition(4.0, 4.0, 8.0);
-          renderer->AddLight(light);
-        };
+        { SetUpScene(renderer, actor, mode.Interpolation, mode.Specular); };
 
         // ScanShade: the mapper's CPU render into a vtkImageData, no window.
         vtkNew<vtkScanlinePolyDataMapper> scanline;
@@ -236,5 +327,7 @@ int main(int argc, char* argv[])
                 "pixels, R^2 = %.4f over %zu scenes\n",
       threads, c[0], c[1] * 1e6, c[2] * 1e6, r2, phongRows.size());
   }
+  if (threads > 1)
+    AlternateThreads(threads, frames, resolutions);
   return 0;
 }
