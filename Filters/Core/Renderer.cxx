@@ -15,6 +15,9 @@
 #include <exception>
 #include <limits>
 #include <mutex>
+#if defined(__linux__)
+#include <sched.h>
+#endif
 #include <thread>
 #include <utility>
 
@@ -213,61 +216,87 @@ namespace
 {
 
 // One stage of a frame over units that the tasks of the frame's one parallel For claim in
-// runs. Each claim takes a 1/(2 threads) share of what is left, at least MinimumRun units
-// (guided): large runs first, so that claims are few and neighbouring units (which share
-// triangles and vertices) mostly go to one thread, and small ones at the end, so that the tasks
-// reach the stage's end together. Even runs of a quarter of a thread's share left a task idle
-// for up to one run at every stage's end. A stage whose units differ in cost (bands: a sphere
-// covers ten of 1080p's 17, and the middle ones most) is given their estimated costs instead,
-// and the share is one of the cost left, at least one unit.
+// runs. The units are split into one contiguous segment per thread, of equal counts or, where
+// the units differ in cost (bands: a sphere covers ten of 1080p's 17, the middle ones most), of
+// equal estimated costs (SplitByCost). A task works through its home segment from the front,
+// then takes from the backs of the others. The home is the segment of the CPU the task runs
+// on: the same CPU then sets up the same vertices and bins and draws the same bands frame after
+// frame, so that what the last frame left of them (vertex records, bins, keys, the band's
+// visibility buffer and output rows) is in that CPU's own cache. Bands whose last frame ran on
+// the other vCPU took 20-25% longer to draw (79k triangles, 1920x1080, one thread moved between
+// the vCPUs frame by frame); with claims from one shared counter, 8 to 12 of 1080p's 17 bands
+// ran where they had run the frame before, with home segments 12 to 14. Each claim takes half
+// of what its segment has left, at least MinimumRun and at most MaximumRun granules (a granule
+// is one unit below 2^32 units): large runs first, so that claims are few, and small ones at the
+// end, so that the tasks reach the stage's end together.
 struct Stage
 {
   std::size_t Units;
   std::size_t Threads;
-  std::size_t MinimumRun;
-  std::vector<std::size_t> CostBefore; // CostBefore[u]: units [0, u); empty: equal costs
-  std::atomic<std::size_t> Next{ 0 };
-  alignas(64) std::atomic<std::size_t> Done{ 0 }; // apart from Next: no false sharing
+  std::size_t MinimumRun, MaximumRun;
+  // Segments[s]: its [front, back) in granules of Granule units, packed as front << 32 | back,
+  // so that one compare-and-swap claims from either end.
+  std::size_t Granule;
+  std::unique_ptr<std::atomic<std::uint64_t>[]> Segments;
+  alignas(64) std::atomic<std::size_t> Done{ 0 }; // apart from the segments: no false sharing
   Clock::time_point Finished;
-  Stage(std::size_t units, std::size_t threads, std::size_t minimumRun = 1)
+  Stage(std::size_t units, std::size_t threads, std::size_t minimumRun = 1,
+    std::size_t maximumRun = std::numeric_limits<std::size_t>::max())
     : Units(units)
     , Threads(std::max<std::size_t>(1, threads))
     , MinimumRun(std::max<std::size_t>(1, minimumRun))
+    , MaximumRun(std::max(this->MinimumRun, maximumRun))
+    , Granule(units / kMaxGranules + 1)
+    , Segments(new std::atomic<std::uint64_t>[this->Threads])
   {
+    const std::size_t granules = (units + this->Granule - 1) / this->Granule;
+    for (std::size_t s = 0; s < this->Threads; ++s)
+    {
+      this->Segments[s].store(
+        Pack(granules * s / this->Threads, granules * (s + 1) / this->Threads));
+    }
   }
-  // The end of the run a claim at begin takes.
-  std::size_t RunEnd(std::size_t begin) const
+  // Segments of nearly equal summed cost, costs[u] that of unit u (Granule is 1 for so few).
+  void SplitByCost(const std::vector<std::size_t>& costs)
   {
-    if (this->CostBefore.empty())
+    std::size_t total = 0;
+    for (std::size_t cost : costs)
     {
-      const std::size_t share = (this->Units - begin) / (2 * this->Threads);
-      return std::min(this->Units, begin + std::max(this->MinimumRun, share));
+      total += cost;
     }
-    const std::size_t share =
-      (this->CostBefore[this->Units] - this->CostBefore[begin]) / (2 * this->Threads);
-    std::size_t end = begin + 1;
-    while (end < this->Units && this->CostBefore[end] - this->CostBefore[begin] < share)
+    std::size_t unit = 0, before = 0;
+    for (std::size_t s = 0; s < this->Threads; ++s)
     {
-      ++end;
+      // Up to the unit boundary nearest its share of the cost; the last takes what is left.
+      const std::size_t front = unit, target = total * (s + 1) / this->Threads;
+      while (
+        unit < this->Units && (s + 1 == this->Threads || 2 * before + costs[unit] <= 2 * target))
+      {
+        before += costs[unit++];
+      }
+      this->Segments[s].store(Pack(front, unit));
     }
-    return end;
+  }
+  // The home segment of a task that runs on cpu (any where it is not known).
+  std::size_t HomeOf(int cpu, std::size_t task) const
+  {
+    return (cpu >= 0 ? std::size_t(cpu) : task) % this->Threads;
   }
   // Runs body(begin, end) on runs of units until none is left, or until a task failed.
   template <class Body>
-  void Work(const std::atomic<bool>& failed, Body&& body)
+  void Work(const std::atomic<bool>& failed, std::size_t home, Body&& body)
   {
-    std::size_t begin = this->Next.load(std::memory_order_relaxed);
-    while (!failed.load(std::memory_order_relaxed))
+    for (std::size_t k = 0; k < this->Threads && !failed.load(std::memory_order_relaxed);)
     {
-      if (begin >= this->Units)
+      const std::size_t segment = (home + k) % this->Threads;
+      std::size_t begin, end;
+      if (!this->Claim(segment, k == 0, begin, end))
       {
-        return;
+        ++k; // empty: the next segment's back
+        continue;
       }
-      const std::size_t end = this->RunEnd(begin);
-      if (!this->Next.compare_exchange_weak(begin, end, std::memory_order_relaxed))
-      {
-        continue; // begin now holds the next unclaimed unit
-      }
+      begin *= this->Granule;
+      end = std::min(this->Units, end * this->Granule);
       body(begin, end);
       // Read before the run is counted: a later stage, which starts only once it is, then
       // always ends later.
@@ -277,7 +306,6 @@ struct Stage
       {
         this->Finished = now;
       }
-      begin = this->Next.load(std::memory_order_relaxed);
     }
   }
   // Waits until every unit is done, or a task failed: only runs some running task claimed can
@@ -288,6 +316,37 @@ struct Stage
       !failed.load(std::memory_order_acquire))
     {
       std::this_thread::yield();
+    }
+  }
+
+private:
+  // 2^32 - 1 granules at most, so that a segment's ends pack into 64 bits.
+  static constexpr std::size_t kMaxGranules = 0xffffffffu;
+  static std::uint64_t Pack(std::size_t front, std::size_t back)
+  {
+    return std::uint64_t(front) << 32 | std::uint64_t(back);
+  }
+  // Claims granules [begin, end) of a segment, from its front or its back.
+  bool Claim(std::size_t segment, bool fromFront, std::size_t& begin, std::size_t& end)
+  {
+    std::uint64_t packed = this->Segments[segment].load(std::memory_order_relaxed);
+    for (;;)
+    {
+      const std::size_t front = std::size_t(packed >> 32), back = std::size_t(packed & 0xffffffffu);
+      if (front >= back)
+      {
+        return false;
+      }
+      const std::size_t left = back - front;
+      const std::size_t run =
+        std::min(left, std::min(this->MaximumRun, std::max(this->MinimumRun, left / 2)));
+      begin = fromFront ? front : back - run;
+      end = begin + run;
+      const std::uint64_t claimed = fromFront ? Pack(end, back) : Pack(front, begin);
+      if (this->Segments[segment].compare_exchange_weak(packed, claimed, std::memory_order_relaxed))
+      {
+        return true;
+      }
     }
   }
 };
@@ -417,7 +476,7 @@ bool Renderer::Render(
   const std::size_t threads = std::size_t(this->Threads);
   Stage vertices(mesh.Points.size(), threads, kVertexRun);
   Stage chunks(f.Chunks, threads);
-  Stage bands(std::size_t(f.Bands), threads);
+  Stage bands(std::size_t(f.Bands), threads, 1, 1); // bands are coarse: one a claim
   std::once_flag bandsCosted; // the bins' sizes are known only once binning is done
   // An exception in a task ends the frame: the others stop claiming and waiting, and the first
   // exception is rethrown here once the For is over (the frame buffer's stamp is already clear).
@@ -437,27 +496,32 @@ bool Renderer::Render(
     }
   };
   this->For(threads,
-    [&](std::size_t, std::size_t)
+    [&](std::size_t task, std::size_t)
     {
+      int cpu = -1;
+#if defined(__linux__)
+      cpu = sched_getcpu();
+#endif
+      const std::size_t home = vertices.HomeOf(cpu, task); // the same in every stage
       try
       {
-        vertices.Work(
-          failed, [&](std::size_t begin, std::size_t end) { this->SetUpVertices(f, begin, end); });
+        vertices.Work(failed, home,
+          [&](std::size_t begin, std::size_t end) { this->SetUpVertices(f, begin, end); });
         vertices.Await(failed);
         report(0.2);
-        chunks.Work(
-          failed, [&](std::size_t begin, std::size_t end) { this->BinTriangles(f, begin, end); });
+        chunks.Work(failed, home,
+          [&](std::size_t begin, std::size_t end) { this->BinTriangles(f, begin, end); });
         chunks.Await(failed);
         report(0.3);
         if (failed.load(std::memory_order_acquire))
         {
           return; // Await gave up: binning may still be writing the bins BandCosts reads
         }
-        std::call_once(bandsCosted, [&]() { bands.CostBefore = this->BandCosts(f); });
+        std::call_once(bandsCosted, [&]() { bands.SplitByCost(this->BandCosts(f)); });
         // Each band is scan-converted and shaded by one task: shading needs only its own band's
         // visibility buffer. The split between the two is each band's own time, summed.
-        std::unique_ptr<Scratch> scratch = this->AcquireScratch();
-        bands.Work(failed,
+        std::unique_ptr<Scratch> scratch = this->AcquireScratch(home);
+        bands.Work(failed, home,
           [&](std::size_t begin, std::size_t end)
           {
             for (std::size_t band = begin; band < end; ++band)
@@ -685,7 +749,7 @@ std::vector<std::size_t> Renderer::BandCosts(const Frame& f) const
   // shade, a back face (mostly skipped as hidden) a quarter of that. The pixels are those the
   // band's rows spanned in the last frame (none after a resize), a guess that is right for a scene
   // redrawn, and only the schedule depends on it, never the image.
-  std::vector<std::size_t> before(std::size_t(f.Bands) + 1, 0);
+  std::vector<std::size_t> costs(std::size_t(f.Bands), 0);
   for (int band = 0; band < f.Bands; ++band)
   {
     std::size_t cost = 64; // clearing the rows and merging the bins
@@ -698,9 +762,9 @@ std::vector<std::size_t> Renderer::BandCosts(const Frame& f) const
     {
       cost += std::size_t(std::max(0, this->RowLast[row] - this->RowFirst[row]));
     }
-    before[std::size_t(band) + 1] = before[std::size_t(band)] + cost;
+    costs[std::size_t(band)] = cost;
   }
-  return before;
+  return costs;
 }
 
 void Renderer::BinTriangles(const Frame& f, std::size_t chunkBegin, std::size_t chunkEnd)
@@ -1834,6 +1898,9 @@ struct PixelBatch
 
 struct Renderer::Scratch
 {
+  // The home segment of the task that last used it (Stage): the same segment's task gets it
+  // back, and with it caches that still hold it.
+  std::size_t Home = 0;
   TriangleBatch Triangles;
   std::vector<float> ColumnMin, TileFarthest;
   PixelBatch Batch; // shading rows, lighting Gouraud's vertices
@@ -2670,18 +2737,30 @@ std::string Renderer::KernelName(const Frame& f)
 
 Renderer::~Renderer() = default;
 
-std::unique_ptr<Renderer::Scratch> Renderer::AcquireScratch()
+std::unique_ptr<Renderer::Scratch> Renderer::AcquireScratch(std::size_t home)
 {
+  std::unique_ptr<Scratch> scratch;
   {
     std::lock_guard<std::mutex> lock(this->ScratchMutex);
-    if (!this->SpareScratch.empty())
+    auto& spare = this->SpareScratch;
+    if (!spare.empty())
     {
-      std::unique_ptr<Scratch> scratch = std::move(this->SpareScratch.back());
-      this->SpareScratch.pop_back();
-      return scratch;
+      auto same = std::find_if(spare.begin(), spare.end(),
+        [home](const std::unique_ptr<Scratch>& s) { return s->Home == home; });
+      if (same == spare.end())
+      {
+        same = spare.end() - 1;
+      }
+      scratch = std::move(*same);
+      spare.erase(same);
     }
   }
-  return std::make_unique<Scratch>();
+  if (!scratch)
+  {
+    scratch = std::make_unique<Scratch>();
+  }
+  scratch->Home = home;
+  return scratch;
 }
 
 void Renderer::ReleaseScratch(std::unique_ptr<Scratch> scratch)

@@ -186,7 +186,7 @@ private:
   void LightVertices(const Frame& f, Scratch& scratch, std::size_t begin, std::size_t end);
   void PrepareBins(const Frame& f);
   void BinTriangles(const Frame& f, std::size_t chunkBegin, std::size_t chunkEnd);
-  /// Each band's estimated cost to scan-convert and shade, summed: entry b is bands [0, b).
+  /// Each band's estimated cost to scan-convert and shade (relative units).
   std::vector<std::size_t> BandCosts(const Frame& f) const;
   // Returns the back faces it skipped as hidden.
   std::size_t RasterizeBand(const Frame& f, Scratch& scratch, int band);
@@ -194,7 +194,8 @@ private:
   // Working memory of one task that runs concurrently with others (set-up caches, batches),
   // lent out and returned per task and kept between frames: nothing large is allocated per
   // frame, whether or not the thread library reuses its threads.
-  std::unique_ptr<Scratch> AcquireScratch();
+  /// home: the stage segment the task works in (a spare that segment used, if any).
+  std::unique_ptr<Scratch> AcquireScratch(std::size_t home = 0);
   void ReleaseScratch(std::unique_ptr<Scratch> scratch);
   std::mutex ScratchMutex;
   std::vector<std::unique_ptr<Scratch>> SpareScratch;
