@@ -1272,9 +1272,9 @@ SCANSHADE_ALWAYS_INLINE void SetUpTrianglePair(
 }
 #endif
 
-void SetUpTriangleBatch(TriangleBatch& b, int rowBegin, int rowEnd)
+// SetUpTriangleBatch from triangle k on.
+void SetUpTriangleBatchFrom(TriangleBatch& b, int k, int rowBegin, int rowEnd)
 {
-  int k = 0;
 #if defined(__SSE2__)
   const __m128d rowLow = _mm_set1_pd(double(rowBegin)), rowHigh = _mm_set1_pd(double(rowEnd));
   for (; k + 1 < b.Count; k += 2)
@@ -1326,6 +1326,122 @@ void SetUpTriangleBatch(TriangleBatch& b, int rowBegin, int rowEnd)
     b.Stored[k] = area2 < 0.0 ? (b.Entry[k] | Renderer::kBackFacingBit) : b.Entry[k];
   }
 }
+
+void SetUpTriangleBatch(TriangleBatch& b, int rowBegin, int rowEnd)
+{
+  SetUpTriangleBatchFrom(b, 0, rowBegin, rowEnd);
+}
+
+#if SCANSHADE_AVX512_SCAN
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ < 13
+// GCC 12's AVX-512 intrinsics pass _mm512_undefined_* values on, which its own
+// -Wmaybe-uninitialized then reports (GCC bug 105593, fixed in GCC 13).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+// SetUpTrianglePair in eight lanes: the same operations lane by lane, selects as mask blends
+// (which, like and/andnot/or, take one operand's bits) and comparisons with SSE2's predicates
+// (cmplt and cmple signalling, cmpneq unordered), so the values are SetUpTrianglePair's bit
+// for bit. 64 triangles make 8 steps instead of 32, divisions included.
+SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET void SetUpTriangleOctet(
+  TriangleBatch& b, int k, __m512d rowLow, __m512d rowHigh)
+{
+  const __m512d sign = _mm512_set1_pd(-0.0), zero = _mm512_setzero_pd();
+  const __m512d x0 = _mm512_loadu_pd(&b.X0[k]), y0 = _mm512_loadu_pd(&b.Y0[k]);
+  const __m512d x1 = _mm512_loadu_pd(&b.X1[k]), y1 = _mm512_loadu_pd(&b.Y1[k]);
+  const __m512d x2 = _mm512_loadu_pd(&b.X2[k]), y2 = _mm512_loadu_pd(&b.Y2[k]);
+  const __m512d area2 = _mm512_sub_pd(_mm512_mul_pd(_mm512_sub_pd(x1, x0), _mm512_sub_pd(y2, y0)),
+    _mm512_mul_pd(_mm512_sub_pd(x2, x0), _mm512_sub_pd(y1, y0)));
+  // _mm512_mask_blend_pd(m, no, yes) is m ? yes : no lane by lane.
+  const __mmask8 swap01 = _mm512_cmp_pd_mask(y1, y0, _CMP_LT_OS);
+  const __m512d ax = _mm512_mask_blend_pd(swap01, x0, x1),
+                ay = _mm512_mask_blend_pd(swap01, y0, y1);
+  const __m512d bx = _mm512_mask_blend_pd(swap01, x1, x0),
+                by = _mm512_mask_blend_pd(swap01, y1, y0);
+  const __mmask8 swap12 = _mm512_cmp_pd_mask(y2, by, _CMP_LT_OS);
+  const __m512d topX = _mm512_mask_blend_pd(swap12, x2, bx);
+  const __m512d topY = _mm512_mask_blend_pd(swap12, y2, by);
+  const __m512d cx = _mm512_mask_blend_pd(swap12, bx, x2),
+                cy = _mm512_mask_blend_pd(swap12, by, y2);
+  const __mmask8 swapAgain = _mm512_cmp_pd_mask(cy, ay, _CMP_LT_OS);
+  const __m512d bottomX = _mm512_mask_blend_pd(swapAgain, ax, cx);
+  const __m512d bottomY = _mm512_mask_blend_pd(swapAgain, ay, cy);
+  const __m512d middleX = _mm512_mask_blend_pd(swapAgain, cx, ax);
+  const __m512d middleY = _mm512_mask_blend_pd(swapAgain, cy, ay);
+  _mm512_storeu_pd(&b.BottomX[k], bottomX);
+  _mm512_storeu_pd(&b.BottomY[k], bottomY);
+  _mm512_storeu_pd(&b.MiddleX[k], middleX);
+  _mm512_storeu_pd(&b.MiddleY[k], middleY);
+  _mm512_storeu_pd(&b.TopX[k], topX);
+  _mm512_storeu_pd(&b.TopY[k], topY);
+  // FirstCentresAtOrAfter(y, rowLow, rowHigh) lane by lane.
+  auto rows = [&](__m512d y, int* out) SCANSHADE_INLINE_LAMBDA SCANSHADE_AVX512_TARGET
+  {
+    const __m512d v =
+      _mm512_min_pd(_mm512_max_pd(_mm512_sub_pd(y, _mm512_set1_pd(0.5)), rowLow), rowHigh);
+    const __m256i truncated = _mm512_cvttpd_epi32(v);
+    const __mmask8 below = _mm512_cmp_pd_mask(_mm512_cvtepi32_pd(truncated), v, _CMP_LT_OS);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(out),
+      _mm256_mask_add_epi32(truncated, below, truncated, _mm256_set1_epi32(1)));
+  };
+  rows(bottomY, &b.RowBottom[k]);
+  rows(middleY, &b.RowMiddle[k]);
+  rows(topY, &b.RowTop[k]);
+  const __m512d longSlope =
+    _mm512_div_pd(_mm512_sub_pd(topX, bottomX), _mm512_sub_pd(topY, bottomY));
+  const __m512d lowerSlope =
+    _mm512_div_pd(_mm512_sub_pd(middleX, bottomX), _mm512_sub_pd(middleY, bottomY));
+  const __m512d upperSlope =
+    _mm512_div_pd(_mm512_sub_pd(topX, middleX), _mm512_sub_pd(topY, middleY));
+  // mask ? slope : +0.0 (all zero bits).
+  _mm512_storeu_pd(
+    &b.LongSlope[k], _mm512_maskz_mov_pd(_mm512_cmp_pd_mask(topY, bottomY, _CMP_GT_OS), longSlope));
+  _mm512_storeu_pd(&b.LowerSlope[k],
+    _mm512_maskz_mov_pd(_mm512_cmp_pd_mask(middleY, bottomY, _CMP_GT_OS), lowerSlope));
+  _mm512_storeu_pd(&b.UpperSlope[k],
+    _mm512_maskz_mov_pd(_mm512_cmp_pd_mask(topY, middleY, _CMP_GT_OS), upperSlope));
+  const __m512d side =
+    _mm512_sub_pd(_mm512_mul_pd(_mm512_sub_pd(topX, bottomX), _mm512_sub_pd(middleY, bottomY)),
+      _mm512_mul_pd(_mm512_sub_pd(topY, bottomY), _mm512_sub_pd(middleX, bottomX)));
+  const __mmask8 left = _mm512_cmp_pd_mask(side, zero, _CMP_GT_OS);
+  const __m512d inverseArea2 = _mm512_div_pd(_mm512_set1_pd(1.0), area2);
+  _mm512_storeu_pd(&b.B1x[k], _mm512_mul_pd(_mm512_sub_pd(y2, y0), inverseArea2));
+  _mm512_storeu_pd(
+    &b.B1y[k], _mm512_mul_pd(_mm512_xor_pd(_mm512_sub_pd(x2, x0), sign), inverseArea2));
+  _mm512_storeu_pd(
+    &b.B2x[k], _mm512_mul_pd(_mm512_xor_pd(_mm512_sub_pd(y1, y0), sign), inverseArea2));
+  _mm512_storeu_pd(&b.B2y[k], _mm512_mul_pd(_mm512_sub_pd(x1, x0), inverseArea2));
+  // area2 != 0 (true for NaN) and |area2| <= max (false for NaN and infinities).
+  const __mmask8 live = _mm512_cmp_pd_mask(area2, zero, _CMP_NEQ_UQ) &
+    _mm512_cmp_pd_mask(_mm512_andnot_pd(sign, area2),
+      _mm512_set1_pd(std::numeric_limits<double>::max()), _CMP_LE_OS);
+  const __mmask8 back = _mm512_cmp_pd_mask(area2, zero, _CMP_LT_OS);
+  // Each mask's lanes as bools (bytes of 0 or 1).
+  const __m128i one = _mm_set1_epi8(1);
+  _mm_storel_epi64(reinterpret_cast<__m128i*>(&b.Left[k]), _mm_maskz_mov_epi8(left, one));
+  _mm_storel_epi64(reinterpret_cast<__m128i*>(&b.Live[k]), _mm_maskz_mov_epi8(live, one));
+  const __m256i entry = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(&b.Entry[k]));
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(&b.Stored[k]),
+    _mm256_mask_or_epi32(entry, back, entry, _mm256_set1_epi32(int(Renderer::kBackFacingBit))));
+  const __m256 key0 = _mm256_loadu_ps(&b.Key0[k]);
+  _mm256_storeu_ps(&b.Key10[k], _mm256_sub_ps(_mm256_loadu_ps(&b.Key1[k]), key0));
+  _mm256_storeu_ps(&b.Key20[k], _mm256_sub_ps(_mm256_loadu_ps(&b.Key2[k]), key0));
+}
+
+SCANSHADE_AVX512_TARGET void SetUpTriangleBatchAvx512(TriangleBatch& b, int rowBegin, int rowEnd)
+{
+  const __m512d rowLow = _mm512_set1_pd(double(rowBegin)), rowHigh = _mm512_set1_pd(double(rowEnd));
+  int k = 0;
+  for (; k + 8 <= b.Count; k += 8)
+  {
+    SetUpTriangleOctet(b, k, rowLow, rowHigh);
+  }
+  SetUpTriangleBatchFrom(b, k, rowBegin, rowEnd);
+}
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ < 13
+#pragma GCC diagnostic pop
+#endif
+#endif
 
 // Triangle k of the batch, which must be Live and have rows. setUpOf(k): its shading set-up,
 // asked for only where the target stores attributes, at its first span.
@@ -2883,16 +2999,17 @@ std::size_t Renderer::RasterizeBand(const Frame& f, Scratch& scratch, int band)
 #endif
   auto flush = [&]()
   {
-    SetUpTriangleBatch(batch, rowBegin, rowEnd);
     std::fill(batch.HasSetUp, batch.HasSetUp + batch.Count, false);
 #if SCANSHADE_AVX512_SCAN
     if (f.Avx512Scan)
     {
+      SetUpTriangleBatchAvx512(batch, rowBegin, rowEnd);
       ScanTriangleBatchAvx512(batch, scratch.Spans, target, setUpOf, setUpNow);
       batch.Count = 0;
       return;
     }
 #endif
+    SetUpTriangleBatch(batch, rowBegin, rowEnd);
     ScanTriangleBatch(batch, target, setUpOf);
     batch.Count = 0;
   };
