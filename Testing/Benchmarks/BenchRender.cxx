@@ -144,16 +144,17 @@ bool PinTo(int cpu)
 
 // One thread on each of the first two CPUs against `threads` threads, ScanShade alone, in blocks
 // of frames that alternate within this process. The first frames of a block are dropped: the
-// other blocks evicted its buffers, and after a one-thread block the idle vCPU takes a few
-// frames to run the second thread promptly (frames of 7-8 ms instead of 4.5 at 79k triangles).
-// This VM's vCPUs change speed within seconds, and at times one runs a frame 1.35 times as fast
-// as the other, so a one-thread figure depends on where the thread ran, and the two halves of
+// other blocks evicted its buffers, and after a one-thread block the idle vCPU can take several
+// frames to run the second thread promptly (frames of 7-8 ms instead of 4.5 at 79k triangles;
+// with 5 of 15 frames dropped, one run's two-thread median was still such a frame). This VM's
+// vCPUs change speed within seconds, and at times one runs a frame 1.5 times as fast as the
+// other, so a one-thread figure depends on where the thread ran, and the two halves of
 // run-render-benchmark.sh are minutes apart. Against both, the line gives the share of the two
 // vCPUs' summed one-thread rates that the threads deliver: 100% is the best any split of the
 // frame could do on these two CPUs.
 void AlternateThreads(int threads, int frames, const std::vector<int>& resolutions)
 {
-  constexpr int kBlock = 15, kDropped = 5;
+  constexpr int kBlock = 30, kDropped = 10;
   const int rounds = std::max(1, (frames + kBlock - kDropped - 1) / (kBlock - kDropped));
   std::printf("ScanShade alone, Phong, 1920x1080: one thread pinned to cpu0, to cpu1, and %d "
               "threads, in alternating blocks of %d frames (the first %d of each dropped), %d "
