@@ -155,7 +155,7 @@ bool PinTo(int cpu)
 void AlternateThreads(int threads, int frames, const std::vector<int>& resolutions)
 {
   constexpr int kBlock = 30, kDropped = 10;
-  const int rounds = std::max(1, (frames + kBlock - kDropped - 1) / (kBlock - kDropped));
+  const int rounds = std::max(2, (frames + kBlock - kDropped - 1) / (kBlock - kDropped));
   std::printf("ScanShade alone, Phong, 1920x1080: one thread pinned to cpu0, to cpu1, and %d "
               "threads, in alternating blocks of %d frames (the first %d of each dropped), %d "
               "rounds, medians of %d frames\n",
