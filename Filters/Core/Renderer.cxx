@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cassert>
 #include <chrono>
 #include <cmath>
 #include <cstddef>
@@ -68,9 +69,11 @@ namespace
 {
 
 // Triangles binned as one unit of work, into bins of their own. 79k triangles made 5 chunks of
-// 16384, which two threads split 3:2; with chunks of 4096 and guided claims (Stage), binning
-// with 2 threads went 0.81 -> 0.61 ms (79k, 1920x1080, medians of 12 alternating runs), and
-// 1.3M triangles (320 chunks, whose bins each band merges in input order) stayed within noise.
+// 16384, which two threads split 3:2; with chunks of 4096 and claims that shrink towards a
+// stage's end (then from one shared counter, now per segment: Stage), binning with 2 threads
+// went 0.81 -> 0.61 ms (79k, 1920x1080, medians of 12 alternating runs), and 1.3M triangles
+// stayed within noise: 320 chunks, whose bins each band merges in input order and BandCosts
+// counts (5,440 bin sizes, read once a frame).
 constexpr std::size_t kChunkSize = 4096;
 // The smallest claim of vertices to set up (about 7 us of work here).
 constexpr std::size_t kVertexRun = 1024;
@@ -227,17 +230,22 @@ namespace
 // the vCPUs frame by frame); with claims from one shared counter, 8 to 12 of 1080p's 17 bands
 // ran where they had run the frame before, with home segments 12 to 14. Each claim takes half
 // of what its segment has left, at least MinimumRun and at most MaximumRun granules (a granule
-// is one unit below 2^32 units): large runs first, so that claims are few, and small ones at the
-// end, so that the tasks reach the stage's end together.
+// is one unit for up to 2^32 - 1 units): large runs first, so that claims are few, and small ones
+// at the end, so that the tasks reach the stage's end together.
 struct Stage
 {
   std::size_t Units;
   std::size_t Threads;
   std::size_t MinimumRun, MaximumRun;
-  // Segments[s]: its [front, back) in granules of Granule units, packed as front << 32 | back,
-  // so that one compare-and-swap claims from either end.
+  // Segments[s].Range: its [front, back) in granules of Granule units, packed as
+  // front << 32 | back, so that one compare-and-swap claims from either end; a cache line each,
+  // so that a task's claims on its own segment do not take the others' line from their task.
   std::size_t Granule;
-  std::unique_ptr<std::atomic<std::uint64_t>[]> Segments;
+  struct alignas(64) Segment
+  {
+    std::atomic<std::uint64_t> Range{ 0 };
+  };
+  std::unique_ptr<Segment[]> Segments;
   alignas(64) std::atomic<std::size_t> Done{ 0 }; // apart from the segments: no false sharing
   Clock::time_point Finished;
   Stage(std::size_t units, std::size_t threads, std::size_t minimumRun = 1,
@@ -246,35 +254,38 @@ struct Stage
     , Threads(std::max<std::size_t>(1, threads))
     , MinimumRun(std::max<std::size_t>(1, minimumRun))
     , MaximumRun(std::max(this->MinimumRun, maximumRun))
-    , Granule(units / kMaxGranules + 1)
-    , Segments(new std::atomic<std::uint64_t>[this->Threads])
+    , Granule(units > kMaxGranules ? (units + kMaxGranules - 1) / kMaxGranules : 1)
+    , Segments(std::make_unique<Segment[]>(this->Threads))
   {
     const std::size_t granules = (units + this->Granule - 1) / this->Granule;
     for (std::size_t s = 0; s < this->Threads; ++s)
     {
-      this->Segments[s].store(
-        Pack(granules * s / this->Threads, granules * (s + 1) / this->Threads));
+      this->Segments[s].Range.store(Pack(std::size_t(std::uint64_t(granules) * s / this->Threads),
+        std::size_t(std::uint64_t(granules) * (s + 1) / this->Threads)));
     }
   }
   // Segments of nearly equal summed cost, costs[u] that of unit u (Granule is 1 for so few).
   void SplitByCost(const std::vector<std::size_t>& costs)
   {
-    std::size_t total = 0;
+    assert(costs.size() == this->Units && this->Granule == 1);
+    std::uint64_t total = 0;
     for (std::size_t cost : costs)
     {
       total += cost;
     }
-    std::size_t unit = 0, before = 0;
+    std::size_t unit = 0;
+    std::uint64_t before = 0;
     for (std::size_t s = 0; s < this->Threads; ++s)
     {
       // Up to the unit boundary nearest its share of the cost; the last takes what is left.
-      const std::size_t front = unit, target = total * (s + 1) / this->Threads;
+      const std::size_t front = unit;
+      const std::uint64_t target = total * (s + 1) / this->Threads;
       while (
         unit < this->Units && (s + 1 == this->Threads || 2 * before + costs[unit] <= 2 * target))
       {
         before += costs[unit++];
       }
-      this->Segments[s].store(Pack(front, unit));
+      this->Segments[s].Range.store(Pack(front, unit));
     }
   }
   // The home segment of a task that runs on cpu (any where it is not known).
@@ -329,7 +340,7 @@ private:
   // Claims granules [begin, end) of a segment, from its front or its back.
   bool Claim(std::size_t segment, bool fromFront, std::size_t& begin, std::size_t& end)
   {
-    std::uint64_t packed = this->Segments[segment].load(std::memory_order_relaxed);
+    std::uint64_t packed = this->Segments[segment].Range.load(std::memory_order_relaxed);
     for (;;)
     {
       const std::size_t front = std::size_t(packed >> 32), back = std::size_t(packed & 0xffffffffu);
@@ -343,7 +354,8 @@ private:
       begin = fromFront ? front : back - run;
       end = begin + run;
       const std::uint64_t claimed = fromFront ? Pack(end, back) : Pack(front, begin);
-      if (this->Segments[segment].compare_exchange_weak(packed, claimed, std::memory_order_relaxed))
+      if (this->Segments[segment].Range.compare_exchange_weak(
+            packed, claimed, std::memory_order_relaxed))
       {
         return true;
       }
@@ -2875,7 +2887,10 @@ std::unique_ptr<Renderer::Scratch> Renderer::AcquireScratch(std::size_t home)
   {
     scratch = std::make_unique<Scratch>();
   }
-  scratch->Home = home;
+  if (home != kAnyHome)
+  {
+    scratch->Home = home;
+  }
   return scratch;
 }
 

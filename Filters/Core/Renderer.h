@@ -194,8 +194,10 @@ private:
   // Working memory of one task that runs concurrently with others (set-up caches, batches),
   // lent out and returned per task and kept between frames: nothing large is allocated per
   // frame, whether or not the thread library reuses its threads.
-  /// home: the stage segment the task works in (a spare that segment used, if any).
-  std::unique_ptr<Scratch> AcquireScratch(std::size_t home = 0);
+  // home: the stage segment the task works in, whose task gets back the spare it used last
+  // (kAnyHome: any spare, whose home stays as it was).
+  static constexpr std::size_t kAnyHome = ~std::size_t(0);
+  std::unique_ptr<Scratch> AcquireScratch(std::size_t home = kAnyHome);
   void ReleaseScratch(std::unique_ptr<Scratch> scratch);
   std::mutex ScratchMutex;
   std::vector<std::unique_ptr<Scratch>> SpareScratch;

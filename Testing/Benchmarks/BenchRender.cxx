@@ -3,9 +3,9 @@
 // after a warm-up), their ratio, ScanShade's stages, and a least-squares fit of ScanShade's time
 // against triangles and shaded pixels. Run it under xvfb-run; Testing/Benchmarks/
 // run-render-benchmark.sh runs it with 1 and 2 threads (LP_NUM_THREADS is set to --threads
-// before the first OpenGL context, so llvmpipe gets as many threads as ScanShade). With more
-// than one thread it ends with ScanShade's one thread, on each CPU, against the threads, in
-// alternating blocks (AlternateThreads; --alternate-only runs just that).
+// before the first OpenGL context, so llvmpipe gets as many threads as ScanShade).
+// With two threads it ends with ScanShade's one thread, on each of the first two CPUs, against
+// two threads, in alternating blocks (AlternateThreads; --alternate-only runs just that).
 #include "vtkScanlinePolyDataMapper.h"
 
 #include <vtkActor.h>
@@ -129,20 +129,28 @@ void SetUpScene(vtkRenderer* renderer, vtkActor* actor, int interpolation, doubl
   renderer->AddLight(light);
 }
 
-// Pins the calling thread to cpu, or lets it run on every CPU where cpu < 0 (threads it starts
-// inherit the set). False where the thread cannot be placed so.
+// Pins the calling thread to cpu, or gives it back the CPUs it had at the first call where
+// cpu < 0 (threads it starts inherit the set). False where the thread cannot be placed so
+// (and on systems without Linux's affinity calls).
 bool PinTo(int cpu)
 {
+#if defined(__linux__)
+  static cpu_set_t original;
+  static const bool saved =
+    pthread_getaffinity_np(pthread_self(), sizeof(original), &original) == 0;
+  if (cpu < 0)
+    return saved && pthread_setaffinity_np(pthread_self(), sizeof(original), &original) == 0;
   cpu_set_t set;
   CPU_ZERO(&set);
-  const int cpus = int(std::thread::hardware_concurrency());
-  for (int c = 0; c < std::max(cpus, 1); ++c)
-    if (cpu < 0 || c == cpu)
-      CPU_SET(c, &set);
+  CPU_SET(cpu, &set);
   return pthread_setaffinity_np(pthread_self(), sizeof(set), &set) == 0;
+#else
+  (void)cpu;
+  return false;
+#endif
 }
 
-// One thread on each of the first two CPUs against `threads` threads, ScanShade alone, in blocks
+// One thread on each of the first two CPUs against two threads, ScanShade alone, in blocks
 // of frames that alternate within this process. The first frames of a block are dropped: the
 // other blocks evicted its buffers, and after a one-thread block the idle vCPU can take several
 // frames to run the second thread promptly (frames of 7-8 ms instead of 4.5 at 79k triangles;
@@ -152,8 +160,9 @@ bool PinTo(int cpu)
 // run-render-benchmark.sh are minutes apart. Against both, the line gives the share of the two
 // vCPUs' summed one-thread rates that the threads deliver: 100% is the best any split of the
 // frame could do on these two CPUs.
-void AlternateThreads(int threads, int frames, const std::vector<int>& resolutions)
+void AlternateThreads(int frames, const std::vector<int>& resolutions)
 {
+  constexpr int threads = 2;
   constexpr int kBlock = 30, kDropped = 10;
   const int rounds = std::max(2, (frames + kBlock - kDropped - 1) / (kBlock - kDropped));
   std::printf("ScanShade alone, Phong, 1920x1080: one thread pinned to cpu0, to cpu1, and %d "
@@ -229,7 +238,7 @@ int main(int argc, char* argv[])
     quick ? std::vector<int>{ 200 } : std::vector<int>{ 200, 810 };
   if (alternateOnly)
   {
-    AlternateThreads(std::max(threads, 2), frames, resolutions);
+    AlternateThreads(frames, resolutions);
     return 0;
   }
   const std::vector<std::array<int, 2>> sizes = { { 1920, 1080 }, { 512, 512 } };
@@ -328,7 +337,7 @@ int main(int argc, char* argv[])
                 "pixels, R^2 = %.4f over %zu scenes\n",
       threads, c[0], c[1] * 1e6, c[2] * 1e6, r2, phongRows.size());
   }
-  if (threads > 1)
-    AlternateThreads(threads, frames, resolutions);
+  if (threads == 2)
+    AlternateThreads(frames, resolutions);
   return 0;
 }
