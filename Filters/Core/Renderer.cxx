@@ -1351,6 +1351,26 @@ void SetUpTriangleBatch(TriangleBatch& b, int rowBegin, int rowEnd)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
+// FirstCentresAtOrAfter in eight lanes, clamped to [lowest, highest]: the same subtraction, max,
+// min, truncation and comparison lane by lane (vmaxpd, like maxpd, gives its second operand for
+// NaN), so the same integers.
+SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET __m256i FirstCentresAtOrAfter8(
+  __m512d coordinate, __m512d lowest, __m512d highest)
+{
+  const __m512d low = _mm512_max_pd(_mm512_sub_pd(coordinate, _mm512_set1_pd(0.5)), lowest);
+  const __m512d v = _mm512_min_pd(low, highest);
+  const __m256i truncated = _mm512_cvttpd_epi32(v);
+  const __mmask8 below = _mm512_cmp_pd_mask(_mm512_cvtepi32_pd(truncated), v, _CMP_LT_OQ);
+  return _mm256_mask_add_epi32(truncated, below, truncated, _mm256_set1_epi32(1));
+}
+
+// The same, clamped to [0, highest].
+SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET __m256i FirstCentresAtOrAfter8(
+  __m512d coordinate, __m512d highest)
+{
+  return FirstCentresAtOrAfter8(coordinate, _mm512_setzero_pd(), highest);
+}
+
 // SetUpTrianglePair in eight lanes: the same operations lane by lane, selects as mask blends
 // (which, like and/andnot/or, take one operand's bits) and comparisons with SSE2's predicates
 // (cmplt and cmple signalling, cmpneq unordered), so the values are SetUpTrianglePair's bit
@@ -1386,15 +1406,10 @@ SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET void SetUpTriangleOctet(
   _mm512_storeu_pd(&b.MiddleY[k], middleY);
   _mm512_storeu_pd(&b.TopX[k], topX);
   _mm512_storeu_pd(&b.TopY[k], topY);
-  // FirstCentresAtOrAfter(y, rowLow, rowHigh) lane by lane.
   auto rows = [&](__m512d y, int* out) SCANSHADE_INLINE_LAMBDA SCANSHADE_AVX512_TARGET
   {
-    const __m512d v =
-      _mm512_min_pd(_mm512_max_pd(_mm512_sub_pd(y, _mm512_set1_pd(0.5)), rowLow), rowHigh);
-    const __m256i truncated = _mm512_cvttpd_epi32(v);
-    const __mmask8 below = _mm512_cmp_pd_mask(_mm512_cvtepi32_pd(truncated), v, _CMP_LT_OS);
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(out),
-      _mm256_mask_add_epi32(truncated, below, truncated, _mm256_set1_epi32(1)));
+    _mm256_storeu_si256(
+      reinterpret_cast<__m256i*>(out), FirstCentresAtOrAfter8(y, rowLow, rowHigh));
   };
   rows(bottomY, &b.RowBottom[k]);
   rows(middleY, &b.RowMiddle[k]);
@@ -1547,20 +1562,6 @@ void ScanTriangleBatch(const TriangleBatch& b, const RasterTarget& target, SetUp
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
-// FirstCentresAtOrAfter in eight lanes, clamped to [0, highest]: the same subtraction, max, min,
-// truncation and comparison lane by lane (vmaxpd, like maxpd, gives its second operand for NaN),
-// so the same integers.
-SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET __m256i FirstCentresAtOrAfter8(
-  __m512d coordinate, __m512d highest)
-{
-  const __m512d low =
-    _mm512_max_pd(_mm512_sub_pd(coordinate, _mm512_set1_pd(0.5)), _mm512_setzero_pd());
-  const __m512d v = _mm512_min_pd(low, highest);
-  const __m256i truncated = _mm512_cvttpd_epi32(v);
-  const __mmask8 below = _mm512_cmp_pd_mask(_mm512_cvtepi32_pd(truncated), v, _CMP_LT_OQ);
-  return _mm256_mask_add_epi32(truncated, below, truncated, _mm256_set1_epi32(1));
-}
-
 // A masked store of the lanes of mask, in 128 bits where they are among the first four (nine
 // spans in ten at 79k triangles): a 512-bit store at an arbitrary column nearly always crosses
 // a cache line, which costs a second store, and eight of them per span were a quarter of scan
