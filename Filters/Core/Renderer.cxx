@@ -1997,6 +1997,8 @@ struct PixelBatch
 {
   std::vector<float> Storage;
   std::vector<std::size_t> Pixel;
+  // GatherAttributesAvx512's: which pixels of each group of sixteen it gathered.
+  std::vector<std::uint16_t> Shown;
   float *Nx = nullptr, *Ny = nullptr, *Nz = nullptr;
   float *Px = nullptr, *Py = nullptr, *Pz = nullptr;
   float *Vx = nullptr, *Vy = nullptr, *Vz = nullptr;
@@ -2011,6 +2013,7 @@ struct PixelBatch
       return;
     }
     this->Pixel.resize(count);
+    this->Shown.resize(count / 16 + 1);
     this->Storage.resize(10 * count);
     float* base = this->Storage.data();
     float** fields[10] = { &this->Nx, &this->Ny, &this->Nz, &this->Px, &this->Py, &this->Pz,
@@ -2494,9 +2497,9 @@ struct Renderer::Kernels
 #if SCANSHADE_AVX512_SCAN
   // ShadeRows' loop for batched Phong over pixels [begin, end) of a row in AVX-512, sixteen at a
   // time: the same background tests, depth and mask lane by lane, and the shown pixels' stored
-  // attributes (from index attributes on) compressed into the batch. Returns the batch's count,
-  // which is at most end - begin: every store writes 16 entries from there, so the batch holds
-  // kBatchSlack more.
+  // attributes (from index attributes on) compressed into the batch, each group's shown lanes in
+  // batch.Shown for ScatterValuesAvx512. Returns the batch's count, which is at most
+  // end - begin: every store writes 16 entries from there, so the batch holds kBatchSlack more.
   template <bool Perspective>
   SCANSHADE_AVX512_TARGET static std::size_t GatherAttributesAvx512(const Context& c,
     std::size_t begin, std::size_t end, std::size_t attributes, std::size_t& shaded)
@@ -2507,7 +2510,7 @@ struct Renderer::Kernels
     const __m512 minusInfinity = _mm512_set1_ps(-std::numeric_limits<float>::infinity());
     const __m512 largest = _mm512_set1_ps(std::numeric_limits<float>::max());
     const __m512 sign = _mm512_set1_ps(-0.0f);
-    const __m512i lanes = _mm512_setr_epi64(0, 1, 2, 3, 4, 5, 6, 7);
+    std::uint16_t* const shownOf = batch.Shown.data();
     std::size_t gathered = 0;
     for (std::size_t pixel = begin; pixel < end; pixel += 16, attributes += 16)
     {
@@ -2521,6 +2524,7 @@ struct Renderer::Kernels
       const __mmask16 shown =
         _mm512_mask_cmp_ps_mask(covered, _mm512_andnot_ps(sign, depth), largest, _CMP_LE_OQ);
       const __mmask16 background = inside & ~shown;
+      shownOf[(pixel - begin) / 16] = shown;
       if (background)
       {
         _mm512_mask_storeu_ps(c.Intensity + pixel, background, _mm512_set1_ps(c.Background));
@@ -2562,18 +2566,40 @@ struct Renderer::Kernels
           _mm512_maskz_compress_ps(shown,
             k < 3 ? normal[k] : _mm512_maskz_loadu_ps(shown, c.Attributes.Plane[k] + attributes)));
       }
-      const __m512i low = _mm512_add_epi64(_mm512_set1_epi64(std::int64_t(pixel)), lanes);
-      const unsigned lowShown = unsigned(__builtin_popcount(shown & 0xFFu));
-      std::size_t* const pixels = batch.Pixel.data() + gathered;
-      _mm512_storeu_si512(pixels, _mm512_maskz_compress_epi64(__mmask8(shown), low));
-      _mm512_storeu_si512(pixels + lowShown,
-        _mm512_maskz_compress_epi64(
-          __mmask8(shown >> 8), _mm512_add_epi64(low, _mm512_set1_epi64(8))));
-      const std::size_t added = lowShown + unsigned(__builtin_popcount(shown >> 8));
+      const std::size_t added = unsigned(__builtin_popcount(shown));
       gathered += added;
       shaded += added;
     }
     return gathered;
+  }
+
+  // The lit values of a row GatherAttributesAvx512 gathered back to their pixels, clamped as
+  // the scalar loop clamps them: each group's values expanded to its shown lanes in a register
+  // and stored under that mask, where the scalar loop stored them one index at a time (a
+  // quarter of the shading pass's own time, 79k triangles). std::max(v, 0) is v < 0 ? 0 : v and
+  // std::min(m, 1) is 1 < m ? 1 : m, NaN and -0 included; vmaxps and vminps differ on NaN.
+  SCANSHADE_AVX512_TARGET static void ScatterValuesAvx512(
+    const Context& c, std::size_t begin, std::size_t end, const float* values)
+  {
+    const std::uint16_t* const shownOf = c.Batch->Shown.data();
+    const __m512 zero = _mm512_setzero_ps(), one = _mm512_set1_ps(1.0f);
+    for (std::size_t pixel = begin; pixel < end; pixel += 16)
+    {
+      const __mmask16 shown = shownOf[(pixel - begin) / 16];
+      if (!shown)
+      {
+        continue;
+      }
+      // Every group reads 16 values from its first: the batch holds kBatchSlack past its count.
+      __m512 value = _mm512_maskz_expand_ps(shown, _mm512_loadu_ps(values));
+      values += unsigned(__builtin_popcount(shown));
+      if (c.Clamp)
+      {
+        value = _mm512_mask_blend_ps(_mm512_cmp_ps_mask(value, zero, _CMP_LT_OQ), value, zero);
+        value = _mm512_mask_blend_ps(_mm512_cmp_ps_mask(one, value, _CMP_LT_OQ), value, one);
+      }
+      _mm512_mask_storeu_ps(c.Intensity + pixel, shown, value);
+    }
   }
 #endif
 
@@ -2630,105 +2656,110 @@ struct Renderer::Kernels
         const std::size_t attributeRow = std::size_t(row - c.Attributes.FirstRow) * width;
         gathered = GatherAttributesAvx512<Perspective>(
           c, rowOffset + first, rowEnd, attributeRow + first, shaded);
-      }
-      else
-#endif
-        for (std::size_t pixel = rowOffset + first; pixel < rowEnd; ++pixel)
+        if (gathered > 0)
         {
-          // On a fine mesh nearly every pixel shows a triangle of its own, whose set-up is seldom
-          // in cache: ask for the one a few pixels ahead (a stale entry of a background pixel may
-          // lie past the list; it asks for the first instead).
-          const std::uint32_t ahead =
-            pixelTriangles[std::min(pixel + kSetUpsAhead, rowEnd - 1)] & kIdBits;
-          const char* const aheadSetUp =
-            reinterpret_cast<const char*>(setUps + (ahead < listed ? ahead : 0));
-#if defined(__GNUC__) || defined(__clang__)
-          // Its first and last byte, and for Phong's 84 bytes, which may straddle three lines, the
-          // middle one; flat and Gouraud read only the first 32.
-          __builtin_prefetch(aheadSetUp);
-          if constexpr (Mode == ShadingMode::Phong)
-          {
-            __builtin_prefetch(aheadSetUp + sizeof(TriangleSetup) / 2);
-            __builtin_prefetch(aheadSetUp + sizeof(TriangleSetup) - 1);
-          }
-          else
-          {
-            __builtin_prefetch(aheadSetUp + 31);
-          }
-#endif
-          const float key = keys[pixel];
-          if (key == -std::numeric_limits<float>::infinity())
-          {
-            FillBackground(c, pixel, pixel + 1);
-            continue;
-          }
-          const std::uint32_t stored = pixelTriangles[pixel];
-          const std::uint32_t entry = stored & kIdBits;
-          const TriangleSetup& s = setUps[entry]; // SetUpShown set up every entry a pixel shows
-          // Depth straight from the key: clip w is the eye depth along the view direction
-          // (vtkCamera's and glm's projections), and the key is 1/w interpolated linearly in the
-          // image (or -depth under a parallel projection). Interpolating the input triangle's
-          // corner depths instead cancels catastrophically when a clipped-away corner is far
-          // behind the eye (a corner at depth -1e30 gave relative errors of 1e23) and gives NaN
-          // (inf - inf) once a corner's float depth overflows. A depth beyond float range is no
-          // depth: the pixel stays background.
-          const float depth = Perspective ? 1.0f / key : -key;
-          if (!(std::abs(depth) <= std::numeric_limits<float>::max()))
-          {
-            FillBackground(c, pixel, pixel + 1);
-            continue;
-          }
-          glm::vec2 w = pixelWeights[pixel];
-          if (!(stored & kClippedBit))
-          {
-            w = ResolveWeights(w, s, Perspective && PerspectiveWeights, depth);
-          }
-          depthOut[pixel] = depth;
-          maskOut[pixel] = 1;
-          ++shaded;
-          float value;
-          if (Mode == ShadingMode::Flat)
-          {
-            value = s.Intensity;
-          }
-          else if (Mode == ShadingMode::Gouraud)
-          {
-            // The lecture's I = I1 + a1 (I2 - I1) + a2 (I3 - I1); rounding may overshoot the
-            // corners by an ulp, so the result is held to their range.
-            const TriangleSetup::GouraudPart& g = s.Gouraud;
-            value = g.I0 + w.x * g.I10 + w.y * g.I20;
-            value = std::min(std::max(value, g.IMin), g.IMax);
-          }
-          else
-          {
-            const PhongSample sample = PhongAt(
-              s, w, [&]() { return c.F->WorldFacetNormal(c.Mesh->Triangles[c.Triangles[entry]]); });
-            glm::vec3 n = sample.Normal;
-            const glm::vec3& p = sample.Position;
-            if (batched)
-            {
-              gatheredPixel[gathered] = pixel;
-              nx[gathered] = n.x;
-              ny[gathered] = n.y;
-              nz[gathered] = n.z;
-              px[gathered] = p.x;
-              py[gathered] = p.y;
-              pz[gathered] = p.z;
-              ++gathered;
-              continue;
-            }
-            n = glm::normalize(n);
-            // Perturb the surface's own normal, then flip it for a back-facing triangle.
-            const BumpSetup& bump = c.BumpSetUps[entry];
-            const glm::vec2 uv = bump.T0 + w.x * bump.T10 + w.y * bump.T20;
-            n = s.Sign *
-              BumpNormal(*c.F->Input->Bump, bump.Tangents, c.F->Input->BumpScale, uv, s.Sign * n);
-            const glm::vec3 v =
-              ParallelView ? parallelView : TowardsViewer(p.x, p.y, p.z, parallelView);
-            value = model.Evaluate(p, n, v);
-          }
-          intensityOut[pixel] = clamp ? std::min(std::max(value, 0.0f), 1.0f) : value;
+          LightBatch<ParallelView, Light, Specular>(model, batch, gathered);
+          ScatterValuesAvx512(c, rowOffset + first, rowEnd, batch.Value);
         }
+        continue;
+      }
+#endif
+      for (std::size_t pixel = rowOffset + first; pixel < rowEnd; ++pixel)
+      {
+        // On a fine mesh nearly every pixel shows a triangle of its own, whose set-up is seldom
+        // in cache: ask for the one a few pixels ahead (a stale entry of a background pixel may
+        // lie past the list; it asks for the first instead).
+        const std::uint32_t ahead =
+          pixelTriangles[std::min(pixel + kSetUpsAhead, rowEnd - 1)] & kIdBits;
+        const char* const aheadSetUp =
+          reinterpret_cast<const char*>(setUps + (ahead < listed ? ahead : 0));
+#if defined(__GNUC__) || defined(__clang__)
+        // Its first and last byte, and for Phong's 84 bytes, which may straddle three lines, the
+        // middle one; flat and Gouraud read only the first 32.
+        __builtin_prefetch(aheadSetUp);
+        if constexpr (Mode == ShadingMode::Phong)
+        {
+          __builtin_prefetch(aheadSetUp + sizeof(TriangleSetup) / 2);
+          __builtin_prefetch(aheadSetUp + sizeof(TriangleSetup) - 1);
+        }
+        else
+        {
+          __builtin_prefetch(aheadSetUp + 31);
+        }
+#endif
+        const float key = keys[pixel];
+        if (key == -std::numeric_limits<float>::infinity())
+        {
+          FillBackground(c, pixel, pixel + 1);
+          continue;
+        }
+        const std::uint32_t stored = pixelTriangles[pixel];
+        const std::uint32_t entry = stored & kIdBits;
+        const TriangleSetup& s = setUps[entry]; // SetUpShown set up every entry a pixel shows
+        // Depth straight from the key: clip w is the eye depth along the view direction
+        // (vtkCamera's and glm's projections), and the key is 1/w interpolated linearly in the
+        // image (or -depth under a parallel projection). Interpolating the input triangle's
+        // corner depths instead cancels catastrophically when a clipped-away corner is far
+        // behind the eye (a corner at depth -1e30 gave relative errors of 1e23) and gives NaN
+        // (inf - inf) once a corner's float depth overflows. A depth beyond float range is no
+        // depth: the pixel stays background.
+        const float depth = Perspective ? 1.0f / key : -key;
+        if (!(std::abs(depth) <= std::numeric_limits<float>::max()))
+        {
+          FillBackground(c, pixel, pixel + 1);
+          continue;
+        }
+        glm::vec2 w = pixelWeights[pixel];
+        if (!(stored & kClippedBit))
+        {
+          w = ResolveWeights(w, s, Perspective && PerspectiveWeights, depth);
+        }
+        depthOut[pixel] = depth;
+        maskOut[pixel] = 1;
+        ++shaded;
+        float value;
+        if (Mode == ShadingMode::Flat)
+        {
+          value = s.Intensity;
+        }
+        else if (Mode == ShadingMode::Gouraud)
+        {
+          // The lecture's I = I1 + a1 (I2 - I1) + a2 (I3 - I1); rounding may overshoot the
+          // corners by an ulp, so the result is held to their range.
+          const TriangleSetup::GouraudPart& g = s.Gouraud;
+          value = g.I0 + w.x * g.I10 + w.y * g.I20;
+          value = std::min(std::max(value, g.IMin), g.IMax);
+        }
+        else
+        {
+          const PhongSample sample = PhongAt(
+            s, w, [&]() { return c.F->WorldFacetNormal(c.Mesh->Triangles[c.Triangles[entry]]); });
+          glm::vec3 n = sample.Normal;
+          const glm::vec3& p = sample.Position;
+          if (batched)
+          {
+            gatheredPixel[gathered] = pixel;
+            nx[gathered] = n.x;
+            ny[gathered] = n.y;
+            nz[gathered] = n.z;
+            px[gathered] = p.x;
+            py[gathered] = p.y;
+            pz[gathered] = p.z;
+            ++gathered;
+            continue;
+          }
+          n = glm::normalize(n);
+          // Perturb the surface's own normal, then flip it for a back-facing triangle.
+          const BumpSetup& bump = c.BumpSetUps[entry];
+          const glm::vec2 uv = bump.T0 + w.x * bump.T10 + w.y * bump.T20;
+          n = s.Sign *
+            BumpNormal(*c.F->Input->Bump, bump.Tangents, c.F->Input->BumpScale, uv, s.Sign * n);
+          const glm::vec3 v =
+            ParallelView ? parallelView : TowardsViewer(p.x, p.y, p.z, parallelView);
+          value = model.Evaluate(p, n, v);
+        }
+        intensityOut[pixel] = clamp ? std::min(std::max(value, 0.0f), 1.0f) : value;
+      }
       if (batched && gathered > 0)
       {
         LightBatch<ParallelView, Light, Specular>(model, batch, gathered);
