@@ -2319,13 +2319,48 @@ struct Renderer::Kernels
     }
   }
 
+  // One light: NormaliseBatch, the ambient term and AddLight in one loop, by the same
+  // operations (the ambient term plus the light's, as AddLight adds it to the filled ambient),
+  // so that normals and view vectors stay in registers instead of going through the batch.
+  template <bool ParallelView, bool Positional, bool Attenuated, bool Specular, bool UnitNormals>
+  SCANSHADE_ALWAYS_INLINE static void LightOnce(const IlluminationModel& model,
+    const IlluminationModel::PreparedLight& light, PixelBatch& b, std::size_t count)
+  {
+    const float* __restrict nx = b.Nx;
+    const float* __restrict ny = b.Ny;
+    const float* __restrict nz = b.Nz;
+    const float* __restrict px = b.Px;
+    const float* __restrict py = b.Py;
+    const float* __restrict pz = b.Pz;
+    float* __restrict value = b.Value;
+    const glm::vec3 parallelView = b.ParallelView;
+    const IlluminationModel::PreparedLight local = light;
+    const IlluminationModel::SurfaceTerms surface = model.GetSurfaceTerms();
+    const float ambient = model.GetAmbient();
+    for (std::size_t k = 0; k < count; ++k) // [vectorised]: Core.Vectorisation checks it
+    {
+      glm::vec3 n(nx[k], ny[k], nz[k]);
+      if constexpr (!UnitNormals)
+      {
+        const float inverseLength = 1.0f / std::sqrt((n.x * n.x + n.y * n.y) + n.z * n.z);
+        n = glm::vec3(n.x * inverseLength, n.y * inverseLength, n.z * inverseLength);
+      }
+      const glm::vec3 p(px[k], py[k], pz[k]);
+      const glm::vec3 v =
+        ParallelView || !Specular ? parallelView : TowardsViewer(px[k], py[k], pz[k], parallelView);
+      value[k] = ambient +
+        IlluminationModel::LightTerm<Positional, Attenuated, false, Specular>(
+          local, surface, p, n, v);
+    }
+  }
+
   template <bool ParallelView, Lighting Light, bool Specular, bool UnitNormals>
   SCANSHADE_ALWAYS_INLINE static void LightBatchBody(
     const IlluminationModel& model, PixelBatch& b, std::size_t count)
   {
-    std::fill(b.Value, b.Value + count, model.GetAmbient());
     if (Light == Lighting::General)
     {
+      std::fill(b.Value, b.Value + count, model.GetAmbient());
       NormaliseBatch<ParallelView, Specular, UnitNormals>(b, count);
       for (const auto& light : model.GetLights())
       {
@@ -2338,10 +2373,9 @@ struct Renderer::Kernels
       }
       return;
     }
-    NormaliseBatch<ParallelView, Specular, UnitNormals>(b, count);
     constexpr bool positional = Light != Lighting::Directional;
     constexpr bool attenuated = Light == Lighting::Attenuated;
-    AddLight<ParallelView, positional, attenuated, false, Specular>(
+    LightOnce<ParallelView, positional, attenuated, Specular, UnitNormals>(
       model, model.GetLights().front(), b, count);
   }
 
