@@ -72,9 +72,12 @@ namespace
 // 16384, which two threads split 3:2; with chunks of 4096 and claims that shrink towards a
 // stage's end (then from one shared counter, now per segment: Stage), binning with 2 threads
 // went 0.81 -> 0.61 ms (79k, 1920x1080, medians of 12 alternating runs), and 1.3M triangles
-// stayed within noise: 320 chunks, whose bins each band merges in input order and BandCosts
-// counts (5,440 bin sizes, read once a frame).
+// stayed within noise: 320 chunks, whose bins each band merges in input order.
 constexpr std::size_t kChunkSize = 4096;
+// BandCosts' weights, roughly as the stage times split at 79k triangles, 1920x1080, Phong: a
+// front face binned to a band costs about as much to scan-convert and set up as 8 pixels cost to
+// shade, a back face (mostly skipped as hidden) a quarter of that.
+constexpr std::uint32_t kFrontFaceCost = 8, kBackFaceCost = 2;
 // The smallest claim of vertices to set up (about 7 us of work here).
 constexpr std::size_t kVertexRun = 1024;
 using Clock = std::chrono::steady_clock;
@@ -460,6 +463,7 @@ bool Renderer::Render(
       this->PixelKey.begin(), this->PixelKey.end(), -std::numeric_limits<float>::infinity());
     this->RowFirst.assign(settings.Height, settings.Width);
     this->RowLast.assign(settings.Height, 0);
+    this->BandSpanned.assign(std::size_t(f.Bands), 0);
     this->KeyWidth = settings.Width;
     this->KeyHeight = settings.Height;
   }
@@ -489,7 +493,10 @@ bool Renderer::Render(
   Stage vertices(mesh.Points.size(), threads, kVertexRun);
   Stage chunks(f.Chunks, threads);
   Stage bands(std::size_t(f.Bands), threads, 1, 1); // bands are coarse: one a claim
-  std::once_flag bandsCosted; // the bins' sizes are known only once binning is done
+  // The bins' sizes are known only once binning is done; the first task there splits the bands
+  // (0: not yet, 1: splitting, 2: split) and the others spin until it has: the wait is a few
+  // microseconds, where std::call_once put them to sleep and waking one took tens.
+  std::atomic<int> bandsCosted{ 0 };
   // An exception in a task ends the frame: the others stop claiming and waiting, and the first
   // exception is rethrown here once the For is over (the frame buffer's stamp is already clear).
   std::atomic<bool> failed{ false };
@@ -529,7 +536,21 @@ bool Renderer::Render(
         {
           return; // Await gave up: binning may still be writing the bins BandCosts reads
         }
-        std::call_once(bandsCosted, [&]() { bands.SplitByCost(this->BandCosts(f)); });
+        int unsplit = 0;
+        if (bandsCosted.compare_exchange_strong(unsplit, 1, std::memory_order_acq_rel))
+        {
+          bands.SplitByCost(this->BandCosts(f));
+          bandsCosted.store(2, std::memory_order_release);
+        }
+        // A task that failed while splitting has said so, and the frame ends.
+        while (bandsCosted.load(std::memory_order_acquire) != 2)
+        {
+          if (failed.load(std::memory_order_acquire))
+          {
+            return;
+          }
+          std::this_thread::yield();
+        }
         // Each band is scan-converted and shaded by one task: shading needs only its own band's
         // visibility buffer. The split between the two is each band's own time, summed.
         std::unique_ptr<Scratch> scratch = this->AcquireScratch(home);
@@ -541,6 +562,7 @@ bool Renderer::Render(
               BandOutcome& outcome = outcomes[band];
               const Clock::time_point bandStart = Clock::now();
               outcome.Skipped = this->RasterizeBand(f, *scratch, int(band));
+              this->BandSpanned[band] = this->SpannedPixels(f, int(band));
               const Clock::time_point bandRasterized = Clock::now();
               outcome.Shaded = this->ShadeBand(f, *scratch, int(band));
               outcome.RasterMs = Milliseconds(bandStart, bandRasterized);
@@ -738,6 +760,7 @@ void Renderer::PrepareBins(const Frame& f)
 {
   this->BandTriangles.resize(f.Bands);
   this->ChunkClipped.assign(f.Chunks, 0);
+  this->ChunkBandCosts.resize(f.Chunks * std::size_t(f.Bands));
   auto reset = [&f](auto& bins)
   {
     bins.resize(f.Chunks);
@@ -756,27 +779,36 @@ void Renderer::PrepareBins(const Frame& f)
 
 std::vector<std::size_t> Renderer::BandCosts(const Frame& f) const
 {
-  // Relative costs, roughly as the stage times split at 79k triangles, 1920x1080, Phong: a front
-  // face binned to a band costs about as much to scan-convert and set up as 8 pixels cost to
-  // shade, a back face (mostly skipped as hidden) a quarter of that. The pixels are those the
-  // band's rows spanned in the last frame (none after a resize), a guess that is right for a scene
-  // redrawn, and only the schedule depends on it, never the image.
-  std::vector<std::size_t> costs(std::size_t(f.Bands), 0);
-  for (int band = 0; band < f.Bands; ++band)
+  // Relative costs: the faces binned to the band, weighted by kFrontFaceCost and kBackFaceCost
+  // (ChunkBandCosts), and the pixels the band's rows spanned in the last frame (BandSpanned;
+  // none after a resize), a guess that is right for a scene redrawn. Only the schedule depends
+  // on it, never the image.
+  const std::size_t bands = std::size_t(f.Bands);
+  std::vector<std::size_t> costs(bands, 64); // clearing the rows and merging the bins
+  for (std::size_t band = 0; band < bands; ++band)
   {
-    std::size_t cost = 64; // clearing the rows and merging the bins
-    for (std::size_t chunk = 0; chunk < f.Chunks; ++chunk)
+    costs[band] += this->BandSpanned[band];
+  }
+  for (std::size_t chunk = 0; chunk < f.Chunks; ++chunk)
+  {
+    const std::uint32_t* chunkCosts = this->ChunkBandCosts.data() + chunk * bands;
+    for (std::size_t band = 0; band < bands; ++band)
     {
-      cost += 8 * this->Bins[chunk][band].size() + 2 * this->BackBins[chunk][band].size();
+      costs[band] += chunkCosts[band];
     }
-    const std::pair<int, int> rows = f.BandRows(band);
-    for (int row = rows.first; row < rows.second; ++row)
-    {
-      cost += std::size_t(std::max(0, this->RowLast[row] - this->RowFirst[row]));
-    }
-    costs[std::size_t(band)] = cost;
   }
   return costs;
+}
+
+std::size_t Renderer::SpannedPixels(const Frame& f, int band) const
+{
+  std::size_t pixels = 0;
+  const std::pair<int, int> rows = f.BandRows(band);
+  for (int row = rows.first; row < rows.second; ++row)
+  {
+    pixels += std::size_t(std::max(0, this->RowLast[row] - this->RowFirst[row]));
+  }
+  return pixels;
 }
 
 void Renderer::BinTriangles(const Frame& f, std::size_t chunkBegin, std::size_t chunkEnd)
@@ -908,6 +940,13 @@ void Renderer::BinTriangles(const Frame& f, std::size_t chunkBegin, std::size_t 
       {
         front[band].push_back(static_cast<std::uint32_t>(t));
       }
+    }
+    // At most (kFrontFaceCost + kBackFaceCost) kChunkSize: no overflow.
+    std::uint32_t* costs = this->ChunkBandCosts.data() + chunk * std::size_t(f.Bands);
+    for (int band = 0; band < f.Bands; ++band)
+    {
+      costs[band] =
+        std::uint32_t(kFrontFaceCost * front[band].size() + kBackFaceCost * back[band].size());
     }
   }
 }

@@ -188,6 +188,8 @@ private:
   void BinTriangles(const Frame& f, std::size_t chunkBegin, std::size_t chunkEnd);
   /// Each band's estimated cost to scan-convert and shade (relative units).
   std::vector<std::size_t> BandCosts(const Frame& f) const;
+  // The pixels that band's rows spanned, [RowFirst, RowLast), once it is scan-converted.
+  std::size_t SpannedPixels(const Frame& f, int band) const;
   // Returns the back faces it skipped as hidden.
   std::size_t RasterizeBand(const Frame& f, Scratch& scratch, int band);
   std::size_t ShadeBand(const Frame& f, Scratch& scratch, int band);
@@ -264,6 +266,13 @@ private:
   // entry in a dense array instead of hashing ids.
   std::vector<std::vector<std::uint32_t>> BandTriangles;
   std::vector<std::size_t> ChunkClipped;
+  // What BandCosts sums, written where it is known: ChunkBandCosts[chunk * bands + band], the
+  // weighted faces a chunk binned to a band, by the task that binned it; BandSpanned[band], the
+  // pixels the band's rows spanned in the last frame, by the task that drew it. BandCosts
+  // reading every bin and row range instead, half of them from the other core's cache, took
+  // 30-40 us of a 4 ms frame while every task waited (79k triangles, 1920x1080, 2 threads).
+  std::vector<std::uint32_t> ChunkBandCosts;
+  std::vector<std::size_t> BandSpanned;
 };
 
 } // namespace scanshade
