@@ -1647,7 +1647,7 @@ SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET __m512 Interpolate(
 }
 
 // StoreAttributes for the lanes of mask: the same operations lane by lane, except that a normal
-// which cancels is stored as it is. GatherAttributesAvx512 puts the facet normal in its place:
+// which cancels is stored as it is. ClassifyPixelsAvx512 puts the facet normal in its place:
 // the test at the end of this long dependency chain was 6% of scan conversion's time.
 SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET void StoreAttributes16(const RasterTarget& target,
   const TriangleSetup& s, int row, int column, __m512 wx, __m512 wy, __m512 key, __mmask16 mask)
@@ -2032,18 +2032,24 @@ struct BumpSetup
 // pixels (interpolated normals, made unit in place), a block of vertices for Gouraud, or a
 // band's flat facets (unit normals, kept), with their indices, eye-relative positions, view
 // vectors and intensities. Per thread; grows to the widest row and stays.
-struct PixelBatch
+// The arrays a batch of points is lit from and into (Kernels::LightBatch): a PixelBatch's own,
+// or a row of the attribute planes scan conversion stored.
+struct PointArrays
 {
-  std::vector<float> Storage;
-  std::vector<std::size_t> Pixel;
-  // GatherAttributesAvx512's: which pixels of each group of sixteen it gathered.
-  std::vector<std::uint16_t> Shown;
   float *Nx = nullptr, *Ny = nullptr, *Nz = nullptr;
   float *Px = nullptr, *Py = nullptr, *Pz = nullptr;
   float *Vx = nullptr, *Vy = nullptr, *Vz = nullptr;
   float* Value = nullptr;
   glm::vec3 ParallelView{ 0.0f };
   InstructionLimit Instructions = InstructionLimit::None; // RenderSettings::Instructions
+};
+
+struct PixelBatch : PointArrays
+{
+  std::vector<float> Storage;
+  std::vector<std::size_t> Pixel;
+  // ClassifyPixelsAvx512's: which pixels of each group of sixteen a row shows.
+  std::vector<std::uint16_t> Shown;
 
   void Reserve(std::size_t count)
   {
@@ -2115,7 +2121,8 @@ struct Renderer::Kernels
     AttributePlanes Attributes; // where scan conversion stored them (Frame::Attributes), or null
   };
 
-  // GatherAttributesAvx512 stores whole vectors: a batch holds this many entries past a row.
+  // Shading's AVX-512 loops load and store whole vectors: a batch holds this many entries past a
+  // row.
   static constexpr std::size_t kBatchSlack = 16;
 
   // stored: the visibility-buffer entry, whose flag bits say whether the triangle was clipped
@@ -2324,7 +2331,7 @@ struct Renderer::Kernels
   }
 
   template <bool ParallelView, bool Specular, bool UnitNormals>
-  SCANSHADE_ALWAYS_INLINE static void NormaliseBatch(PixelBatch& b, std::size_t count)
+  SCANSHADE_ALWAYS_INLINE static void NormaliseBatch(PointArrays& b, std::size_t count)
   {
     NormaliseBatch<ParallelView, Specular, UnitNormals>(
       count, b.Nx, b.Ny, b.Nz, b.Px, b.Py, b.Pz, b.Vx, b.Vy, b.Vz, b.ParallelView);
@@ -2332,7 +2339,7 @@ struct Renderer::Kernels
 
   template <bool ParallelView, bool Positional, bool Attenuated, bool Spot, bool Specular>
   SCANSHADE_ALWAYS_INLINE static void AddLight(const IlluminationModel& model,
-    const IlluminationModel::PreparedLight& light, PixelBatch& b, std::size_t count)
+    const IlluminationModel::PreparedLight& light, PointArrays& b, std::size_t count)
   {
     const float* __restrict nx = b.Nx;
     const float* __restrict ny = b.Ny;
@@ -2363,7 +2370,7 @@ struct Renderer::Kernels
   // so that normals and view vectors stay in registers instead of going through the batch.
   template <bool ParallelView, bool Positional, bool Attenuated, bool Specular, bool UnitNormals>
   SCANSHADE_ALWAYS_INLINE static void LightOnce(const IlluminationModel& model,
-    const IlluminationModel::PreparedLight& light, PixelBatch& b, std::size_t count)
+    const IlluminationModel::PreparedLight& light, PointArrays& b, std::size_t count)
   {
     const float* __restrict nx = b.Nx;
     const float* __restrict ny = b.Ny;
@@ -2395,7 +2402,7 @@ struct Renderer::Kernels
 
   template <bool ParallelView, Lighting Light, bool Specular, bool UnitNormals>
   SCANSHADE_ALWAYS_INLINE static void LightBatchBody(
-    const IlluminationModel& model, PixelBatch& b, std::size_t count)
+    const IlluminationModel& model, PointArrays& b, std::size_t count)
   {
     if (Light == Lighting::General)
     {
@@ -2426,7 +2433,7 @@ struct Renderer::Kernels
   // bit (RenderSettings::Instructions), on a CPU that has AVX2.
   template <bool ParallelView, Lighting Light, bool Specular, bool UnitNormals>
   __attribute__((target("avx2"))) static void LightBatchAvx2(
-    const IlluminationModel& model, PixelBatch& b, std::size_t count)
+    const IlluminationModel& model, PointArrays& b, std::size_t count)
   {
     LightBatchBody<ParallelView, Light, Specular, UnitNormals>(model, b, count);
   }
@@ -2435,7 +2442,7 @@ struct Renderer::Kernels
   // rounding as SSE2 does for the same reasons.
   template <bool ParallelView, Lighting Light, bool Specular, bool UnitNormals>
   __attribute__((target("avx512f,avx512vl,avx512dq,avx512bw,prefer-vector-width=512"))) static void
-  LightBatchAvx512(const IlluminationModel& model, PixelBatch& b, std::size_t count)
+  LightBatchAvx512(const IlluminationModel& model, PointArrays& b, std::size_t count)
   {
     LightBatchBody<ParallelView, Light, Specular, UnitNormals>(model, b, count);
   }
@@ -2449,7 +2456,7 @@ struct Renderer::Kernels
 
   // UnitNormals: the batch's normals are unit already and kept as they are (flat facets).
   template <bool ParallelView, Lighting Light, bool Specular, bool UnitNormals = false>
-  static void LightBatch(const IlluminationModel& model, PixelBatch& b, std::size_t count)
+  static void LightBatch(const IlluminationModel& model, PointArrays& b, std::size_t count)
   {
 #if SCANSHADE_AVX2_KERNELS
     if (HasAvx512() && b.Instructions == InstructionLimit::None)
@@ -2568,23 +2575,20 @@ struct Renderer::Kernels
   }
 
 #if SCANSHADE_AVX512_SCAN
-  // ShadeRows' loop for batched Phong over pixels [begin, end) of a row in AVX-512, sixteen at a
-  // time: the same background tests, depth and mask lane by lane, and the shown pixels' stored
-  // attributes (from index attributes on) compressed into the batch, each group's shown lanes in
-  // batch.Shown for ScatterValuesAvx512. Returns the batch's count, which is at most
-  // end - begin: every store writes 16 entries from there, so the batch holds kBatchSlack more.
+  // ShadeRows' first pass for batched Phong over pixels [begin, end) of a row in AVX-512,
+  // sixteen at a time: the same background tests, depth and mask lane by lane; each group's
+  // shown lanes in batch.Shown, and the normals among them that cancel replaced in the planes
+  // (from index attributes on). Returns how many pixels show.
   template <bool Perspective>
-  SCANSHADE_AVX512_TARGET static std::size_t GatherAttributesAvx512(const Context& c,
-    std::size_t begin, std::size_t end, std::size_t attributes, std::size_t& shaded)
+  SCANSHADE_AVX512_TARGET static std::size_t ClassifyPixelsAvx512(
+    const Context& c, std::size_t begin, std::size_t end, std::size_t attributes)
   {
     const float* const keys = c.Self->PixelKey.data();
-    PixelBatch& batch = *c.Batch;
-    float* const fields[6] = { batch.Nx, batch.Ny, batch.Nz, batch.Px, batch.Py, batch.Pz };
+    std::uint16_t* const shownOf = c.Batch->Shown.data();
     const __m512 minusInfinity = _mm512_set1_ps(-std::numeric_limits<float>::infinity());
     const __m512 largest = _mm512_set1_ps(std::numeric_limits<float>::max());
     const __m512 sign = _mm512_set1_ps(-0.0f);
-    std::uint16_t* const shownOf = batch.Shown.data();
-    std::size_t gathered = 0;
+    std::size_t shownCount = 0;
     for (std::size_t pixel = begin; pixel < end; pixel += 16, attributes += 16)
     {
       const std::size_t count = end - pixel;
@@ -2611,15 +2615,15 @@ struct Renderer::Kernels
       }
       _mm512_mask_storeu_ps(c.Depth + pixel, shown, depth);
       _mm_mask_storeu_epi8(c.Mask + pixel, shown, _mm_set1_epi8(1));
+      // StoreAttributes16 leaves a normal that cancels as it is: here, as PhongAt does, the
+      // facet normal replaces it, flipped for a back face under two-sided lighting. glm::dot(n,
+      // n) is (x x + y y) + z z. The scalar walk's and clipped pieces' normals were made whole as
+      // they were stored (a zero facet normal tested again is replaced by itself).
       __m512 normal[3];
       for (int k = 0; k < 3; ++k)
       {
         normal[k] = _mm512_maskz_loadu_ps(shown, c.Attributes.Plane[k] + attributes);
       }
-      // StoreAttributes16 leaves a normal that cancels as it is: here, as PhongAt does, the
-      // facet normal replaces it, flipped for a back face under two-sided lighting. glm::dot(n,
-      // n) is (x x + y y) + z z. The scalar walk's and clipped pieces' normals were made whole as
-      // they were stored (a zero facet normal tested again is replaced by itself).
       const __m512 length2 = _mm512_add_ps(
         _mm512_add_ps(_mm512_mul_ps(normal[0], normal[0]), _mm512_mul_ps(normal[1], normal[1])),
         _mm512_mul_ps(normal[2], normal[2]));
@@ -2628,30 +2632,43 @@ struct Renderer::Kernels
       if (cancelled)
       {
         ReplaceCancelledNormals(c, pixel, attributes, cancelled);
-        for (int k = 0; k < 3; ++k)
-        {
-          normal[k] = _mm512_maskz_loadu_ps(shown, c.Attributes.Plane[k] + attributes);
-        }
       }
-      for (int k = 0; k < 6; ++k)
-      {
-        _mm512_storeu_ps(fields[k] + gathered,
-          _mm512_maskz_compress_ps(shown,
-            k < 3 ? normal[k] : _mm512_maskz_loadu_ps(shown, c.Attributes.Plane[k] + attributes)));
-      }
-      const std::size_t added = unsigned(__builtin_popcount(shown));
-      gathered += added;
-      shaded += added;
+      shownCount += unsigned(__builtin_popcount(shown));
     }
-    return gathered;
+    return shownCount;
   }
 
-  // The lit values of a row GatherAttributesAvx512 gathered back to their pixels, clamped as
-  // the scalar loop clamps them: each group's values expanded to its shown lanes in a register
-  // and stored under that mask, where the scalar loop stored them one index at a time (a
-  // quarter of the shading pass's own time, 79k triangles). std::max(v, 0) is v < 0 ? 0 : v and
-  // std::min(m, 1) is 1 < m ? 1 : m, NaN and -0 included; vmaxps and vminps differ on NaN.
-  SCANSHADE_AVX512_TARGET static void ScatterValuesAvx512(
+  // A sparse row's shown pixels' attributes (ClassifyPixelsAvx512's masks; from index attributes
+  // on) compressed into the batch, in order. Every store writes 16 entries: the batch holds
+  // kBatchSlack past a row.
+  SCANSHADE_AVX512_TARGET static void CompactAttributesAvx512(
+    const Context& c, std::size_t begin, std::size_t end, std::size_t attributes)
+  {
+    PixelBatch& batch = *c.Batch;
+    const std::uint16_t* const shownOf = batch.Shown.data();
+    float* const fields[6] = { batch.Nx, batch.Ny, batch.Nz, batch.Px, batch.Py, batch.Pz };
+    std::size_t gathered = 0;
+    for (std::size_t pixel = begin; pixel < end; pixel += 16, attributes += 16)
+    {
+      const __mmask16 shown = shownOf[(pixel - begin) / 16];
+      for (int k = 0; k < 6 && shown; ++k)
+      {
+        _mm512_storeu_ps(fields[k] + gathered,
+          _mm512_maskz_compress_ps(
+            shown, _mm512_maskz_loadu_ps(shown, c.Attributes.Plane[k] + attributes)));
+      }
+      gathered += unsigned(__builtin_popcount(shown));
+    }
+  }
+
+  // The lit values of a row back to its shown pixels (ClassifyPixelsAvx512's masks), clamped as
+  // the scalar loop clamps them, a group of sixteen under its mask at a time: values one per
+  // pixel from begin on, or Compacted, one per shown pixel, each group's expanded to its lanes in
+  // a register. The scalar loop stored them one index at a time (a quarter of the shading pass's
+  // own time, 79k triangles). std::max(v, 0) is v < 0 ? 0 : v and std::min(m, 1) is 1 < m ? 1 :
+  // m, NaN and -0 included; vmaxps and vminps differ on NaN.
+  template <bool Compacted>
+  SCANSHADE_AVX512_TARGET static void StoreValuesAvx512(
     const Context& c, std::size_t begin, std::size_t end, const float* values)
   {
     const std::uint16_t* const shownOf = c.Batch->Shown.data();
@@ -2659,13 +2676,17 @@ struct Renderer::Kernels
     for (std::size_t pixel = begin; pixel < end; pixel += 16)
     {
       const __mmask16 shown = shownOf[(pixel - begin) / 16];
+      // Every group reads 16 values: the batch holds kBatchSlack past a row.
+      __m512 value = _mm512_loadu_ps(values);
+      values += Compacted ? unsigned(__builtin_popcount(shown)) : 16u;
       if (!shown)
       {
         continue;
       }
-      // Every group reads 16 values from its first: the batch holds kBatchSlack past its count.
-      __m512 value = _mm512_maskz_expand_ps(shown, _mm512_loadu_ps(values));
-      values += unsigned(__builtin_popcount(shown));
+      if (Compacted)
+      {
+        value = _mm512_maskz_expand_ps(shown, value);
+      }
       if (c.Clamp)
       {
         value = _mm512_mask_blend_ps(_mm512_cmp_ps_mask(value, zero, _CMP_LT_OQ), value, zero);
@@ -2726,13 +2747,30 @@ struct Renderer::Kernels
       // order, and no set-up.
       if (batched && c.Attributes.Plane[0])
       {
-        const std::size_t attributeRow = std::size_t(row - c.Attributes.FirstRow) * width;
-        gathered = GatherAttributesAvx512<Perspective>(
-          c, rowOffset + first, rowEnd, attributeRow + first, shaded);
-        if (gathered > 0)
+        const std::size_t attributes = std::size_t(row - c.Attributes.FirstRow) * width + first;
+        const std::size_t shown =
+          ClassifyPixelsAvx512<Perspective>(c, rowOffset + first, rowEnd, attributes);
+        shaded += shown;
+        if (2 * shown >= last - first)
         {
-          LightBatch<ParallelView, Light, Specular>(model, batch, gathered);
-          ScatterValuesAvx512(c, rowOffset + first, rowEnd, batch.Value);
+          // Most of the row shows (one surface across it): lit where scan conversion stored
+          // the attributes, the few background lanes lit for nothing and not stored, instead of
+          // compressed into the batch first (shading at 79k triangles, one thread, 20% faster).
+          PointArrays planes = batch;
+          float** const fields[6] = { &planes.Nx, &planes.Ny, &planes.Nz, &planes.Px, &planes.Py,
+            &planes.Pz };
+          for (int k = 0; k < 6; ++k)
+          {
+            *fields[k] = c.Attributes.Plane[k] + attributes;
+          }
+          LightBatch<ParallelView, Light, Specular>(model, planes, last - first);
+          StoreValuesAvx512<false>(c, rowOffset + first, rowEnd, batch.Value);
+        }
+        else if (shown > 0)
+        {
+          CompactAttributesAvx512(c, rowOffset + first, rowEnd, attributes);
+          LightBatch<ParallelView, Light, Specular>(model, batch, shown);
+          StoreValuesAvx512<true>(c, rowOffset + first, rowEnd, batch.Value);
         }
         continue;
       }
