@@ -639,6 +639,182 @@ void Renderer::PrepareVertices(const Frame& f)
   }
 }
 
+#if SCANSHADE_AVX512_SCAN
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ < 13
+// GCC 12's AVX-512 intrinsics pass _mm512_undefined_* values on (GCC bug 105593).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+namespace
+{
+
+// What SetUpVertices reads besides the mesh, for SetUpVertexOctets.
+struct VertexTransform
+{
+  const glm::dmat4* ModelToClip;
+  const glm::dmat4* Model; // null for the identity
+  const glm::dmat3* NormalMatrix;
+  glm::dvec3 Eye, ViewDirection;
+  bool Parallel;
+  int Width, Height;
+};
+
+// x, y and z of eight packed dvec3 (24 doubles from a), each in a vector.
+SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET void Deinterleave3(
+  const double* a, __m512d& x, __m512d& y, __m512d& z)
+{
+  const __m512d a0 = _mm512_loadu_pd(a), a1 = _mm512_loadu_pd(a + 8), a2 = _mm512_loadu_pd(a + 16);
+  // Lanes 0-5 from a0 and a1 (indices 0-15), then lanes 6-7 from a2 (indices 8-15 of the second).
+  const __m512i firstX = _mm512_setr_epi64(0, 3, 6, 9, 12, 15, 0, 0);
+  const __m512i firstY = _mm512_setr_epi64(1, 4, 7, 10, 13, 0, 0, 0);
+  const __m512i firstZ = _mm512_setr_epi64(2, 5, 8, 11, 14, 0, 0, 0);
+  x = _mm512_permutex2var_pd(
+    _mm512_permutex2var_pd(a0, firstX, a1), _mm512_setr_epi64(0, 1, 2, 3, 4, 5, 10, 13), a2);
+  y = _mm512_permutex2var_pd(
+    _mm512_permutex2var_pd(a0, firstY, a1), _mm512_setr_epi64(0, 1, 2, 3, 4, 8, 11, 14), a2);
+  z = _mm512_permutex2var_pd(
+    _mm512_permutex2var_pd(a0, firstZ, a1), _mm512_setr_epi64(0, 1, 2, 3, 4, 9, 12, 15), a2);
+}
+
+// Row r of m times (x, y, z, 1) as glm computes it: (m0 x + m1 y) + (m2 z + m3 1).
+SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET __m512d TransformRow(
+  const glm::dmat4& m, int r, __m512d x, __m512d y, __m512d z)
+{
+  const __m512d one = _mm512_set1_pd(1.0);
+  return _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(_mm512_set1_pd(m[0][r]), x),
+                         _mm512_mul_pd(_mm512_set1_pd(m[1][r]), y)),
+    _mm512_add_pd(
+      _mm512_mul_pd(_mm512_set1_pd(m[2][r]), z), _mm512_mul_pd(_mm512_set1_pd(m[3][r]), one)));
+}
+
+// SetUpVertices' loop eight vertices at a time where scan conversion runs in AVX-512: each
+// lane performs the scalar loop's double operations in glm's order (mat4 * vec4 as in
+// TransformRow, mat3 * vec3 as (m0 x + m1 y) + m2 z, dot and length adding left to right), so
+// the records are the same bit for bit. The scalar loop was bound by its divisions and square
+// root, one vertex at a time. Returns where it stopped: the scalar loop sets up the rest.
+template <class RasterRecord, class ShadingRecord>
+SCANSHADE_AVX512_TARGET std::size_t SetUpVertexOctets(const VertexTransform& t,
+  const glm::dvec3* points, const glm::vec3* normals, std::size_t begin, std::size_t end,
+  RasterRecord* raster, ShadingRecord* shading)
+{
+  static_assert(sizeof(glm::dvec3) == 3 * sizeof(double) && sizeof(glm::vec3) == 3 * sizeof(float),
+    "packed vectors");
+  const __m512d zero = _mm512_setzero_pd(), one = _mm512_set1_pd(1.0);
+  const __m512d half = _mm512_set1_pd(0.5), sign = _mm512_set1_pd(-0.0);
+  const __m512d width = _mm512_set1_pd(double(t.Width)), height = _mm512_set1_pd(double(t.Height));
+  const __m512d largest = _mm512_set1_pd(std::numeric_limits<double>::max());
+  std::size_t i = begin;
+  for (; i + 8 <= end; i += 8)
+  {
+    __m512d x, y, z;
+    Deinterleave3(&points[i].x, x, y, z);
+    const __m512d clipX = TransformRow(*t.ModelToClip, 0, x, y, z);
+    const __m512d clipY = TransformRow(*t.ModelToClip, 1, x, y, z);
+    const __m512d clipZ = TransformRow(*t.ModelToClip, 2, x, y, z);
+    const __m512d clipW = TransformRow(*t.ModelToClip, 3, x, y, z);
+    __m512d world[3] = { x, y, z };
+    if (t.Model)
+    {
+      for (int r = 0; r < 3; ++r)
+      {
+        world[r] = TransformRow(*t.Model, r, x, y, z);
+      }
+    }
+    const __m512d eye[3] = { _mm512_sub_pd(world[0], _mm512_set1_pd(t.Eye.x)),
+      _mm512_sub_pd(world[1], _mm512_set1_pd(t.Eye.y)),
+      _mm512_sub_pd(world[2], _mm512_set1_pd(t.Eye.z)) };
+    const __m256 depth = _mm512_cvtpd_ps(
+      _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(eye[0], _mm512_set1_pd(t.ViewDirection.x)),
+                      _mm512_mul_pd(eye[1], _mm512_set1_pd(t.ViewDirection.y))),
+        _mm512_mul_pd(eye[2], _mm512_set1_pd(t.ViewDirection.z))));
+    // DepthOutcode: ordered comparisons, false for NaN as the scalar < and >.
+    const __mmask8 nearOut = _mm512_cmp_pd_mask(clipZ, _mm512_xor_pd(clipW, sign), _CMP_LT_OQ);
+    const __mmask8 farOut = _mm512_cmp_pd_mask(clipZ, clipW, _CMP_GT_OQ);
+    const __m256i outcode = _mm256_or_si256(_mm256_maskz_mov_epi32(nearOut, _mm256_set1_epi32(1)),
+      _mm256_maskz_mov_epi32(farOut, _mm256_set1_epi32(2)));
+    // ToWindow and NearnessKey: one 1/w for both, as the scalar loop's inlined calls share it.
+    const __m512d inverseW = _mm512_div_pd(one, clipW);
+    const __m512d windowX = _mm512_mul_pd(
+      _mm512_add_pd(_mm512_mul_pd(_mm512_mul_pd(clipX, inverseW), half), half), width);
+    const __m512d windowY = _mm512_mul_pd(
+      _mm512_add_pd(_mm512_mul_pd(_mm512_mul_pd(clipY, inverseW), half), half), height);
+    // -depth in double rounds to the float -depth exactly.
+    const __m256 key = _mm256_maskz_mov_ps(__mmask8(~(nearOut | farOut)),
+      t.Parallel ? _mm256_xor_ps(depth, _mm256_set1_ps(-0.0f)) : _mm512_cvtpd_ps(inverseW));
+    __m256 normal[3] = { _mm256_setzero_ps(), _mm256_setzero_ps(), _mm256_setzero_ps() };
+    if (normals)
+    {
+      __m512d n[3];
+      {
+        // Eight packed vec3 of float: 24 floats, widened to double as the scalar dvec3(n).
+        const __m512 low = _mm512_loadu_ps(&normals[i].x);
+        const __m512 high = _mm512_castps256_ps512(_mm256_loadu_ps(&normals[i].x + 16));
+        for (int k = 0; k < 3; ++k)
+        {
+          const __m512i lanes = _mm512_setr_epi32(
+            k, k + 3, k + 6, k + 9, k + 12, k + 15, k + 18, k + 21, 0, 0, 0, 0, 0, 0, 0, 0);
+          n[k] = _mm512_cvtps_pd(_mm512_castps512_ps256(_mm512_permutex2var_ps(low, lanes, high)));
+        }
+      }
+      if (t.Model)
+      {
+        const glm::dmat3& m = *t.NormalMatrix;
+        __m512d turned[3];
+        for (int r = 0; r < 3; ++r)
+        {
+          turned[r] = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(_mm512_set1_pd(m[0][r]), n[0]),
+                                      _mm512_mul_pd(_mm512_set1_pd(m[1][r]), n[1])),
+            _mm512_mul_pd(_mm512_set1_pd(m[2][r]), n[2]));
+        }
+        for (int r = 0; r < 3; ++r)
+        {
+          n[r] = turned[r];
+        }
+      }
+      // SafeNormalize: n / |n| where |n| is positive and finite, else zero.
+      const __m512d length = _mm512_sqrt_pd(
+        _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(n[0], n[0]), _mm512_mul_pd(n[1], n[1])),
+          _mm512_mul_pd(n[2], n[2])));
+      const __mmask8 whole = _mm512_cmp_pd_mask(length, zero, _CMP_GT_OQ) &
+        _mm512_cmp_pd_mask(length, largest, _CMP_LE_OQ);
+      for (int k = 0; k < 3; ++k)
+      {
+        normal[k] = _mm256_maskz_mov_ps(whole, _mm512_cvtpd_ps(_mm512_div_pd(n[k], length)));
+      }
+    }
+    // The records are stored as the scalar loop stores them, from lanes kept on the stack.
+    alignas(64) double wx[8], wy[8];
+    alignas(32) float keys[8], fields[6][8];
+    alignas(32) std::uint32_t codes[8];
+    _mm512_store_pd(wx, windowX);
+    _mm512_store_pd(wy, windowY);
+    _mm256_store_ps(keys, key);
+    _mm256_store_si256(reinterpret_cast<__m256i*>(codes), outcode);
+    for (int k = 0; k < 3; ++k)
+    {
+      _mm256_store_ps(fields[k], _mm512_cvtpd_ps(eye[k]));
+      _mm256_store_ps(fields[3 + k], normal[k]);
+    }
+    for (int lane = 0; lane < 8; ++lane)
+    {
+      RasterRecord& r = raster[i + std::size_t(lane)];
+      r.Window = glm::dvec2(wx[lane], wy[lane]);
+      r.Key = keys[lane];
+      r.Outcode = codes[lane];
+      ShadingRecord& v = shading[i + std::size_t(lane)];
+      v.EyePosition = glm::vec3(fields[0][lane], fields[1][lane], fields[2][lane]);
+      v.Normal = glm::vec3(fields[3][lane], fields[4][lane], fields[5][lane]);
+    }
+  }
+  return i;
+}
+
+} // namespace
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ < 13
+#pragma GCC diagnostic pop
+#endif
+#endif
+
 void Renderer::SetUpVertices(const Frame& f, std::size_t begin, std::size_t end)
 {
   const Camera& camera = f.Input->View;
@@ -646,6 +822,18 @@ void Renderer::SetUpVertices(const Frame& f, std::size_t begin, std::size_t end)
   const int width = f.Settings->Width;
   const int height = f.Settings->Height;
   const bool identityModel = f.IdentityModel;
+  const std::size_t first = begin;
+#if SCANSHADE_AVX512_SCAN
+  if (f.Avx512Scan)
+  {
+    const VertexTransform transform{ &f.ModelToClip,
+      identityModel ? nullptr : &f.Input->ModelMatrix, &f.NormalMatrix, camera.Position,
+      camera.ViewDirection, camera.Parallel, width, height };
+    begin = SetUpVertexOctets(transform, f.Input->Mesh->Points.data(),
+      f.Normals ? f.Normals->data() : nullptr, begin, end, this->VertexRaster.data(),
+      this->VertexShading.data());
+  }
+#endif
   for (std::size_t i = begin; i < end; ++i)
   {
     const Frame::Projected projected = f.Project(i);
@@ -669,7 +857,7 @@ void Renderer::SetUpVertices(const Frame& f, std::size_t begin, std::size_t end)
     // Lit with the normal as given: right for every front-facing triangle. Back-facing ones
     // under two-sided lighting relight their corners with flipped normals when they show.
     std::unique_ptr<Scratch> scratch = this->AcquireScratch();
-    this->LightVertices(f, *scratch, begin, end);
+    this->LightVertices(f, *scratch, first, end);
     this->ReleaseScratch(std::move(scratch));
   }
 }

@@ -47,6 +47,15 @@ int main()
             scene.View.Position = eye;
             scene.View.ViewDirection = glm::normalize(-eye);
             scene.View.Parallel = parallel;
+            // With screen-space weights, the sphere turned and stretched by the actor: the
+            // vertex stage's model and normal transforms in every build.
+            if (interpolation == Interpolation::ScreenSpace)
+            {
+              scene.ModelMatrix =
+                glm::scale(glm::rotate(glm::translate(glm::dmat4(1.0), glm::dvec3(0.05, -0.1, 0.2)),
+                             glm::radians(35.0), glm::dvec3(1.0, 2.0, 0.5)),
+                  glm::dvec3(1.1, 0.7, 0.9));
+            }
             Light light;
             light.positional = lightKind > 0;
             light.position = glm::dvec3(1.5, 2.0, 2.5);
@@ -139,6 +148,7 @@ int main()
   // stores normals and positions as it scan-converts; the SSE2 build stores weights, from which
   // shading computes them.
   int soups = 0, tied = 0;
+  std::size_t clipped = 0;
   {
     std::mt19937 random(20261213);
     std::uniform_real_distribution<double> unit(-1.0, 1.0);
@@ -176,6 +186,18 @@ int main()
                                      : ShadingMode::Phong;
       scene.Bump = trial % 7 == 5 ? &bumps : nullptr;
       settings.TwoSidedLighting = trial % 11 != 6;
+      // Every sixth soup turned, stretched and moved by the actor, every twelfth so far towards
+      // the eye that some corners are in front of the near plane (clipped): the vertex stage's
+      // transforms and outcodes in every build.
+      scene.ModelMatrix = glm::dmat4(1.0);
+      if (trial % 6 == 4)
+      {
+        const glm::dmat4 moved =
+          glm::translate(glm::dmat4(1.0), glm::dvec3(0.1, -0.2, trial % 12 == 10 ? 1.8 : 0.3));
+        scene.ModelMatrix =
+          glm::scale(glm::rotate(moved, glm::radians(30.0), glm::dvec3(1.0, 1.0, 0.0)),
+            glm::dvec3(1.2, 0.8, 1.0));
+      }
       TriangleMesh soup;
       // Every tenth soup has 200 large triangles: the AVX-512 build lists more spans for a
       // batch than its list holds and draws them in several goes.
@@ -219,7 +241,9 @@ int main()
       scene.Mesh = &soup;
       FrameBuffer chosen, portable;
       settings.Instructions = InstructionLimit::None;
-      Renderer().Render(scene, settings, chosen);
+      RenderStats stats;
+      Renderer().Render(scene, settings, chosen, &stats);
+      clipped += stats.TrianglesClipped;
       settings.Instructions = InstructionLimit::SSE2;
       Renderer().Render(scene, settings, portable);
       CHECK(SameBits(chosen, portable));
@@ -227,7 +251,7 @@ int main()
       tied += twice && std::count(chosen.Mask.begin(), chosen.Mask.end(), 1) > 0;
     }
   }
-  CHECK(soups == 300 && tied > 50);
+  CHECK(soups == 300 && tied > 50 && clipped > 0);
   // Tall strips side by side, front and back faces, every span visible, some normals zero: the
   // AVX-512 span list fills up in the middle of a triangle whose set-up is not yet made, and
   // the spans it then draws show (in the crowded soups they are drawn over).
