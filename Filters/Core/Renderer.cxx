@@ -2525,7 +2525,12 @@ struct Renderer::Kernels
       count, b.Nx, b.Ny, b.Nz, b.Px, b.Py, b.Pz, b.Vx, b.Vy, b.Vz, b.ParallelView);
   }
 
-  template <bool ParallelView, bool Positional, bool Attenuated, bool Spot, bool Specular>
+  // One light's term added to each point's value. Fresh: the batch's only light, in one loop
+  // with NormaliseBatch and the ambient term, by the same operations (the ambient term plus the
+  // light's, as adding it to the filled ambient), so that normals and view vectors stay in
+  // registers instead of going through the batch.
+  template <bool ParallelView, bool Positional, bool Attenuated, bool Spot, bool Specular,
+    bool Fresh = false, bool UnitNormals = true>
   SCANSHADE_ALWAYS_INLINE static void AddLight(const IlluminationModel& model,
     const IlluminationModel::PreparedLight& light, PointArrays& b, std::size_t count)
   {
@@ -2543,48 +2548,25 @@ struct Renderer::Kernels
     // Local copies: nothing written in the loop can alias them, so they stay in registers.
     const IlluminationModel::PreparedLight local = light;
     const IlluminationModel::SurfaceTerms surface = model.GetSurfaceTerms();
-    for (std::size_t k = 0; k < count; ++k) // [vectorised]: Core.Vectorisation checks it
-    {
-      const glm::vec3 n(nx[k], ny[k], nz[k]);
-      const glm::vec3 p(px[k], py[k], pz[k]);
-      const glm::vec3 v = ParallelView || !Specular ? parallelView : glm::vec3(vx[k], vy[k], vz[k]);
-      value[k] += IlluminationModel::LightTerm<Positional, Attenuated, Spot, Specular>(
-        local, surface, p, n, v);
-    }
-  }
-
-  // One light: NormaliseBatch, the ambient term and AddLight in one loop, by the same
-  // operations (the ambient term plus the light's, as AddLight adds it to the filled ambient),
-  // so that normals and view vectors stay in registers instead of going through the batch.
-  template <bool ParallelView, bool Positional, bool Attenuated, bool Specular, bool UnitNormals>
-  SCANSHADE_ALWAYS_INLINE static void LightOnce(const IlluminationModel& model,
-    const IlluminationModel::PreparedLight& light, PointArrays& b, std::size_t count)
-  {
-    const float* __restrict nx = b.Nx;
-    const float* __restrict ny = b.Ny;
-    const float* __restrict nz = b.Nz;
-    const float* __restrict px = b.Px;
-    const float* __restrict py = b.Py;
-    const float* __restrict pz = b.Pz;
-    float* __restrict value = b.Value;
-    const glm::vec3 parallelView = b.ParallelView;
-    const IlluminationModel::PreparedLight local = light;
-    const IlluminationModel::SurfaceTerms surface = model.GetSurfaceTerms();
     const float ambient = model.GetAmbient();
     for (std::size_t k = 0; k < count; ++k) // [vectorised]: Core.Vectorisation checks it
     {
       glm::vec3 n(nx[k], ny[k], nz[k]);
-      if constexpr (!UnitNormals)
+      if constexpr (Fresh && !UnitNormals)
       {
         const float inverseLength = 1.0f / std::sqrt((n.x * n.x + n.y * n.y) + n.z * n.z);
         n = glm::vec3(n.x * inverseLength, n.y * inverseLength, n.z * inverseLength);
       }
       const glm::vec3 p(px[k], py[k], pz[k]);
-      const glm::vec3 v =
-        ParallelView || !Specular ? parallelView : TowardsViewer(px[k], py[k], pz[k], parallelView);
-      value[k] = ambient +
-        IlluminationModel::LightTerm<Positional, Attenuated, false, Specular>(
-          local, surface, p, n, v);
+      glm::vec3 v = parallelView;
+      if constexpr (!ParallelView && Specular)
+      {
+        v =
+          Fresh ? TowardsViewer(px[k], py[k], pz[k], parallelView) : glm::vec3(vx[k], vy[k], vz[k]);
+      }
+      const float term = IlluminationModel::LightTerm<Positional, Attenuated, Spot, Specular>(
+        local, surface, p, n, v);
+      value[k] = (Fresh ? ambient : value[k]) + term;
     }
   }
 
@@ -2609,7 +2591,7 @@ struct Renderer::Kernels
     }
     constexpr bool positional = Light != Lighting::Directional;
     constexpr bool attenuated = Light == Lighting::Attenuated;
-    LightOnce<ParallelView, positional, attenuated, Specular, UnitNormals>(
+    AddLight<ParallelView, positional, attenuated, false, Specular, true, UnitNormals>(
       model, model.GetLights().front(), b, count);
   }
 
