@@ -2216,10 +2216,7 @@ struct BumpSetup
   BumpFrame Tangents;     // P_u, P_v of the triangle
   glm::vec2 T0, T10, T20; // texture coordinates
 };
-// Points to light, structure of arrays so that lighting them vectorises: a row's covered Phong
-// pixels (interpolated normals, made unit in place), a block of vertices for Gouraud, or a
-// band's flat facets (unit normals, kept), with their indices, eye-relative positions, view
-// vectors and intensities. Per thread; grows to the widest row and stays.
+
 // The arrays a batch of points is lit from and into (Kernels::LightBatch): a PixelBatch's own,
 // or a row of the attribute planes scan conversion stored.
 struct PointArrays
@@ -2232,6 +2229,10 @@ struct PointArrays
   InstructionLimit Instructions = InstructionLimit::None; // RenderSettings::Instructions
 };
 
+// Points to light, structure of arrays so that lighting them vectorises: a row's covered Phong
+// pixels (interpolated normals, made unit in place under several lights), a block of vertices
+// for Gouraud, or a band's flat facets (unit normals, kept), with their indices, eye-relative
+// positions, view vectors and intensities. Per thread; grows to the widest row and stays.
 struct PixelBatch : PointArrays
 {
   std::vector<float> Storage;
@@ -2921,7 +2922,7 @@ struct Renderer::Kernels
         const std::size_t shown =
           ClassifyPixelsAvx512<Perspective>(c, rowOffset + first, rowEnd, attributes);
         shaded += shown;
-        if (2 * shown >= last - first)
+        if (shown > 0 && 2 * shown >= last - first)
         {
           // Most of the row shows (one surface across it): lit where scan conversion stored
           // the attributes, the few background lanes lit for nothing and not stored, instead of
