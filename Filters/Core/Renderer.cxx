@@ -463,9 +463,13 @@ bool Renderer::Render(
       this->PixelKey.begin(), this->PixelKey.end(), -std::numeric_limits<float>::infinity());
     this->RowFirst.assign(settings.Height, settings.Width);
     this->RowLast.assign(settings.Height, 0);
-    this->BandSpanned.assign(std::size_t(f.Bands), 0);
+    this->BandSpanned.clear(); // and no band spanned anything
     this->KeyWidth = settings.Width;
     this->KeyHeight = settings.Height;
+  }
+  if (this->BandSpanned.size() != std::size_t(f.Bands))
+  {
+    this->BandSpanned.assign(std::size_t(f.Bands), 0);
   }
   this->CoveredFirst.resize(settings.Height);
   this->CoveredLast.resize(settings.Height);
@@ -732,7 +736,7 @@ SCANSHADE_AVX512_TARGET std::size_t SetUpVertexOctets(const VertexTransform& t,
     const __mmask8 farOut = _mm512_cmp_pd_mask(clipZ, clipW, _CMP_GT_OQ);
     const __m256i outcode = _mm256_or_si256(_mm256_maskz_mov_epi32(nearOut, _mm256_set1_epi32(1)),
       _mm256_maskz_mov_epi32(farOut, _mm256_set1_epi32(2)));
-    // ToWindow and NearnessKey: one 1/w for both, as the scalar loop's inlined calls share it.
+    // ToWindow and NearnessKey each divide 1 by the same w: one quotient serves both.
     const __m512d inverseW = _mm512_div_pd(one, clipW);
     const __m512d windowX = _mm512_mul_pd(
       _mm512_add_pd(_mm512_mul_pd(_mm512_mul_pd(clipX, inverseW), half), half), width);
@@ -2486,8 +2490,9 @@ struct Renderer::Kernels
     std::fill(c.Mask + begin, c.Mask + end, std::uint8_t(0));
   }
 
-  // The lighting of a batch of points (PixelBatch): normals made unit unless they are already,
-  // view vectors, then each light's term added for all points at once. Every loop here is
+  // The lighting of a batch of points (PointArrays): normals made unit unless they are already,
+  // view vectors, then each light's term added for all points at once (in one loop for a single
+  // light, in registers; with several, in place in the arrays first). Every loop here is
   // branch-free over plain float arrays, so the compiler vectorises it (SSE2 by default, and
   // AVX2 in LightBatchAvx2); lanes compute exactly what a scalar evaluation would, so images do
   // not depend on it. All of it is inlined into LightBatch's two builds.
@@ -2927,6 +2932,7 @@ struct Renderer::Kernels
           // Most of the row shows (one surface across it): lit where scan conversion stored
           // the attributes, the few background lanes lit for nothing and not stored, instead of
           // compressed into the batch first (shading at 79k triangles, one thread, 20% faster).
+          // Several lights normalise the planes' normals in place: nothing reads them after.
           PointArrays planes = batch;
           float** const fields[6] = { &planes.Nx, &planes.Ny, &planes.Nz, &planes.Px, &planes.Py,
             &planes.Pz };

@@ -14,7 +14,9 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <random>
+#include <vector>
 
 using namespace scanshade;
 using coretest::SameBits;
@@ -298,6 +300,65 @@ int main()
     Renderer().Render(scene, settings, portable);
     CHECK(SameBits(chosen, portable));
     CHECK(std::count(chosen.Mask.begin(), chosen.Mask.end(), 1) > 61 * 40);
+  }
+  // Vertices at the edges of the number line, eight at a time and in the scalar tail: NaN,
+  // infinite and huge coordinates, corners on the eye plane (w = 0) and behind the eye, normals
+  // of zero, NaN, tiny and huge length, among ordinary triangles that must still be drawn alike.
+  {
+    const double inf = std::numeric_limits<double>::infinity();
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const std::vector<glm::dvec3> odd = { { nan, 0.0, 0.0 }, { 0.0, inf, 0.0 },
+      { 1e300, 1e300, 0.0 }, { 0.2, 0.1, 3.0 }, { 0.0, 0.0, 4.0 }, { -1e-300, 1e-300, 0.0 },
+      { 0.3, -0.2, -1e30 } };
+    const std::vector<glm::vec3> oddNormals = { glm::vec3(0.0f), glm::vec3(float(nan)),
+      glm::vec3(1e-30f, 0.0f, 0.0f), glm::vec3(3e38f, 3e38f, 3e38f), glm::vec3(0.0f, 0.0f, 1.0f) };
+    for (int trial = 0; trial < 4; ++trial)
+    {
+      TriangleMesh mesh;
+      for (int t = 0; t < 41; ++t) // 123 points: fifteen octets and a tail of three
+      {
+        const auto first = static_cast<std::uint32_t>(mesh.Points.size());
+        for (int k = 0; k < 3; ++k)
+        {
+          const int i = 3 * t + k;
+          const bool strange = (i * 7 + trial) % 5 == 0;
+          mesh.Points.push_back(strange ? odd[std::size_t(i + trial) % odd.size()]
+                                        : glm::dvec3(0.2 * (t % 9) - 0.9 + 0.25 * k,
+                                            0.3 * (t / 9) - 0.7 + 0.25 * (k == 2), 0.1 * k));
+          mesh.Normals.push_back(strange ? oddNormals[std::size_t(i) % oddNormals.size()]
+                                         : glm::vec3(0.1f * float(k), 0.2f, 1.0f));
+        }
+        mesh.Triangles.emplace_back(first, first + 1, first + 2);
+      }
+      Scene scene;
+      scene.Mesh = &mesh;
+      scene.View.Position = glm::dvec3(0, 0, 3);
+      scene.View.ViewDirection = glm::dvec3(0, 0, -1);
+      scene.View.Parallel = trial % 2 == 1;
+      scene.View.WorldToClip =
+        (scene.View.Parallel ? glm::ortho(-1.0, 1.0, -0.8, 0.8, 1.0, 5.0)
+                             : glm::perspective(glm::radians(40.0), 1.25, 1.0, 5.0)) *
+        glm::lookAt(glm::dvec3(0, 0, 3), glm::dvec3(0.0), glm::dvec3(0, 1, 0));
+      if (trial >= 2)
+      {
+        scene.ModelMatrix = glm::scale(glm::dmat4(1.0), glm::dvec3(1.0, 2.0, 0.5));
+      }
+      Light light;
+      light.positional = true;
+      light.position = glm::dvec3(1.0, 1.0, 3.0);
+      scene.Lights = { light };
+      scene.Surface.specular = 0.3;
+      RenderSettings settings;
+      settings.Width = 50;
+      settings.Height = 40;
+      settings.Mode = trial == 3 ? ShadingMode::Gouraud : ShadingMode::Phong;
+      FrameBuffer chosen, portable;
+      Renderer().Render(scene, settings, chosen);
+      settings.Instructions = InstructionLimit::SSE2;
+      Renderer().Render(scene, settings, portable);
+      CHECK(SameBits(chosen, portable));
+      CHECK(std::count(chosen.Mask.begin(), chosen.Mask.end(), 1) > 400);
+    }
   }
   std::cout << compared << " scenes compared, specialised against general kernel, and lighting on "
             << Renderer::LightingInstructions() << " against AVX2 and SSE2; " << soups
