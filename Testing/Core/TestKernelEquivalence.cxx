@@ -150,7 +150,7 @@ int main()
   // stores normals and positions as it scan-converts; the SSE2 build stores weights, from which
   // shading computes them.
   int soups = 0, tied = 0;
-  std::size_t clipped = 0;
+  std::size_t clipped = 0, skipped = 0;
   {
     std::mt19937 random(20261213);
     std::uniform_real_distribution<double> unit(-1.0, 1.0);
@@ -188,6 +188,10 @@ int main()
                                      : ShadingMode::Phong;
       scene.Bump = trial % 7 == 5 ? &bumps : nullptr;
       settings.TwoSidedLighting = trial % 11 != 6;
+      // Binning's three ways with a face wound clockwise: deferred (the default), culled, or
+      // drawn in input order.
+      settings.BackfaceCulling = trial % 13 == 7;
+      settings.DrawHiddenBackFaces = trial % 17 == 3;
       // Every sixth soup turned, stretched and moved by the actor, every twelfth so far towards
       // the eye that some corners are in front of the near plane (clipped): the vertex stage's
       // transforms and outcodes in every build.
@@ -247,13 +251,18 @@ int main()
       Renderer().Render(scene, settings, chosen, &stats);
       clipped += stats.TrianglesClipped;
       settings.Instructions = InstructionLimit::SSE2;
-      Renderer().Render(scene, settings, portable);
+      RenderStats portableStats;
+      Renderer().Render(scene, settings, portable, &portableStats);
       CHECK(SameBits(chosen, portable));
+      // The same back-face records: the same faces found hidden, band by band.
+      CHECK(stats.BackFacesSkipped == portableStats.BackFacesSkipped);
+      CHECK(stats.TrianglesClipped == portableStats.TrianglesClipped);
+      skipped += stats.BackFacesSkipped;
       ++soups;
       tied += twice && std::count(chosen.Mask.begin(), chosen.Mask.end(), 1) > 0;
     }
   }
-  CHECK(soups == 300 && tied > 50 && clipped > 0);
+  CHECK(soups == 300 && tied > 50 && clipped > 0 && skipped > 0);
   // Tall strips side by side, front and back faces, every span visible, some normals zero: the
   // AVX-512 span list fills up in the middle of a triangle whose set-up is not yet made, and
   // the spans it then draws show (in the crowded soups they are drawn over).
@@ -300,6 +309,66 @@ int main()
     Renderer().Render(scene, settings, portable);
     CHECK(SameBits(chosen, portable));
     CHECK(std::count(chosen.Mask.begin(), chosen.Mask.end(), 1) > 61 * 40);
+  }
+  // Back faces behind a front-facing quad at the edges of the hidden test's guards, each over a
+  // pixel centre: tiny (side under 1/16 pixel), slivers, reaching far outside the image, and
+  // ordinary. Only the ordinary ones may be taken for hidden, and both builds' records must find
+  // the same faces hidden.
+  {
+    TriangleMesh mesh;
+    auto add = [&mesh](const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c)
+    {
+      const auto first = static_cast<std::uint32_t>(mesh.Points.size());
+      for (const glm::dvec3& p : { a, b, c })
+      {
+        mesh.Points.push_back(p);
+        mesh.Normals.emplace_back(0.0f, 0.0f, 1.0f);
+      }
+      mesh.Triangles.emplace_back(first, first + 1, first + 2);
+    };
+    add({ -1.3, -1.0, 0.5 }, { 1.3, -1.0, 0.5 }, { 1.3, 1.0, 0.5 });
+    add({ -1.3, -1.0, 0.5 }, { 1.3, 1.0, 0.5 }, { -1.3, 1.0, 0.5 });
+    const int width = 61, height = 47; // 2.6 by 2 units under the parallel view below
+    const double pixel = 2.6 / width;
+    for (int t = 0; t < 189; ++t) // with the quad, 191: 23 octets and a tail of seven
+    {
+      // A pixel centre in the middle of the image, and corners wound clockwise (back faces).
+      const glm::dvec3 c(
+        (10 + t % 40 + 0.5) * pixel - 1.3, (10 + t / 40 * 5 + 0.5) * pixel - 1.0, -0.5);
+      const double d = t % 4 == 0 ? 0.02 * pixel : 2.0 * pixel;
+      switch (t % 4)
+      {
+        case 0: // tiny
+        case 2: // ordinary
+          add(c + glm::dvec3(-d, -d, 0.0), c + glm::dvec3(0.0, d, 0.0), c + glm::dvec3(d, -d, 0.0));
+          break;
+        case 1: // a sliver across several pixels: twice its area 1e-8 of its box's side squared
+          add(c - glm::dvec3(d, d, 0.0), c + glm::dvec3(d, d, 0.0),
+            c + glm::dvec3(d * (1.0 + 1e-8), d, 0.0));
+          break;
+        default: // a corner 18,000 pixels to the right
+          add(c, c + glm::dvec3(0.0, d, 0.0), glm::dvec3(800.0, c.y + 0.5 * d, -0.5));
+      }
+    }
+    Scene scene;
+    scene.Mesh = &mesh;
+    scene.View.Position = glm::dvec3(0, 0, 3);
+    scene.View.ViewDirection = glm::dvec3(0, 0, -1);
+    scene.View.Parallel = true;
+    scene.View.WorldToClip = glm::ortho(-1.3, 1.3, -1.0, 1.0, 1.0, 5.0) *
+      glm::lookAt(glm::dvec3(0, 0, 3), glm::dvec3(0.0), glm::dvec3(0, 1, 0));
+    scene.Lights = { Light() };
+    RenderSettings settings;
+    settings.Width = width;
+    settings.Height = height;
+    FrameBuffer chosen, portable;
+    RenderStats chosenStats, portableStats;
+    Renderer().Render(scene, settings, chosen, &chosenStats);
+    settings.Instructions = InstructionLimit::SSE2;
+    Renderer().Render(scene, settings, portable, &portableStats);
+    CHECK(SameBits(chosen, portable));
+    CHECK(chosenStats.BackFacesSkipped == portableStats.BackFacesSkipped);
+    CHECK(portableStats.BackFacesSkipped >= 47); // the ordinary ones, once a band they cross
   }
   // Vertices at the edges of the number line, eight at a time and in the scalar tail: NaN,
   // infinite and huge coordinates, corners on the eye plane (w = 0) and behind the eye, normals
@@ -362,7 +431,8 @@ int main()
   }
   std::cout << compared << " scenes compared, specialised against general kernel, and lighting on "
             << Renderer::LightingInstructions() << " against AVX2 and SSE2; " << soups
-            << " triangle soups scan-converted on " << Renderer::ScanInstructions()
-            << " against SSE2\n";
+            << " triangle soups binned and scan-converted on " << Renderer::ScanInstructions()
+            << " against SSE2 (" << clipped << " triangles clipped, " << skipped
+            << " back faces found hidden)\n";
   return coretest::Finish();
 }
