@@ -946,6 +946,194 @@ Renderer::BackFace MakeBackFace(std::uint32_t triangle, const float (&key)[3], d
   return face;
 }
 
+#if SCANSHADE_AVX512_SCAN
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ < 13
+// GCC 12's AVX-512 intrinsics pass _mm512_undefined_* values on, which its own
+// -Wmaybe-uninitialized and -Wuninitialized then report (GCC bug 105593, fixed in GCC 13).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#endif
+// FirstCentresAtOrAfter in eight lanes, clamped to [lowest, highest]: the same subtraction, max,
+// min, truncation and comparison lane by lane (vmaxpd, like maxpd, gives its second operand for
+// NaN), so the same integers.
+SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET __m256i FirstCentresAtOrAfter8(
+  __m512d coordinate, __m512d lowest, __m512d highest)
+{
+  const __m512d low = _mm512_max_pd(_mm512_sub_pd(coordinate, _mm512_set1_pd(0.5)), lowest);
+  const __m512d v = _mm512_min_pd(low, highest);
+  const __m256i truncated = _mm512_cvttpd_epi32(v);
+  const __mmask8 below = _mm512_cmp_pd_mask(_mm512_cvtepi32_pd(truncated), v, _CMP_LT_OQ);
+  return _mm256_mask_add_epi32(truncated, below, truncated, _mm256_set1_epi32(1));
+}
+
+// The same, clamped to [0, highest].
+SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET __m256i FirstCentresAtOrAfter8(
+  __m512d coordinate, __m512d highest)
+{
+  return FirstCentresAtOrAfter8(coordinate, _mm512_setzero_pd(), highest);
+}
+
+// What BinTriangles does with eight consecutive triangles, by lane (bit i: triangle i).
+struct BinnedOctet
+{
+  unsigned Scalar; // clipped or wholly beyond a plane: binned by the scalar loop
+  unsigned Front;  // binned with the front faces, into bands BandFirst..BandLast
+  unsigned Back;   // deferred as a back face: the BackFace fields below
+  alignas(32) std::int32_t BandFirst[8], BandLast[8];
+  alignas(32) float Nearest[8];
+  alignas(32) std::int32_t ColumnLow[8], ColumnHigh[8], RowLow[8], RowHigh[8];
+};
+
+// std::max(a, b) lane by lane, (a < b) ? b : a: NaN in either gives a.
+SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET __m512d Max8(__m512d a, __m512d b)
+{
+  return _mm512_mask_blend_pd(_mm512_cmp_pd_mask(a, b, _CMP_LT_OQ), a, b);
+}
+
+SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET __m256 Max8(__m256 a, __m256 b)
+{
+  return _mm256_mask_blend_ps(_mm256_cmp_ps_mask(a, b, _CMP_LT_OQ), a, b);
+}
+
+// FloorOf lane by lane: truncation, less one where it rounded up.
+SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET __m256i FloorsOf8(__m512d x)
+{
+  const __m256i truncated = _mm512_cvttpd_epi32(x);
+  const __mmask8 above = _mm512_cmp_pd_mask(_mm512_cvtepi32_pd(truncated), x, _CMP_GT_OQ);
+  return _mm256_mask_sub_epi32(truncated, above, truncated, _mm256_set1_epi32(1));
+}
+
+// BinTriangles' decisions for triangles[0..8) where scan conversion runs in AVX-512: the
+// corners' records gathered into lanes, and lane by lane the scalar loop's operations on
+// unclipped triangles (CornerBox's vminpd and vmaxpd, FirstCentresAtOrAfter8, the shoelace and
+// SignedArea2 in the same order, MakeBackFace's comparisons as std::max and std::abs make them),
+// so the same bins and back-face records. Lanes with an outcode go to the scalar loop. Binning
+// (medians of alternating blocks in one process, 1920x1080): 0.86 -> 0.75 ms at 79k triangles
+// with one thread, 0.46-0.55 -> 0.42-0.43 ms with two, 19.7 -> 16.7 ms at 1.3M with one. What is
+// left is mostly the gathers' wait for the records and the bins' pushes.
+template <class RasterRecord>
+SCANSHADE_AVX512_TARGET void BinTriangleOctet(const glm::u32vec3* triangles,
+  const RasterRecord* vertices, int width, int height, bool cull, bool deferBackFaces,
+  unsigned bandShift, BinnedOctet& out)
+{
+  static_assert(sizeof(RasterRecord) == 24 && offsetof(RasterRecord, Window) == 0 &&
+      offsetof(RasterRecord, Key) == 16 && offsetof(RasterRecord, Outcode) == 20,
+    "a record is three 64-bit words: x, y, key and outcode");
+  static_assert(sizeof(glm::u32vec3) == 3 * sizeof(std::uint32_t), "packed triangles");
+  const auto* indices = reinterpret_cast<const std::uint32_t*>(triangles);
+  const __m512i first16 = _mm512_loadu_si512(indices);
+  const __m512i last8 =
+    _mm512_castsi256_si512(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(indices + 16)));
+  __m512d x[3], y[3];
+  __m256 key[3];
+  __m256i outcodes = _mm256_setzero_si256();
+  const auto* words = reinterpret_cast<const long long*>(vertices);
+  for (int c = 0; c < 3; ++c)
+  {
+    // Corner c of each triangle (indices c, c + 3, ... of the 24), times 3 words a record.
+    const __m512i pick = _mm512_setr_epi32(
+      c, c + 3, c + 6, c + 9, c + 12, c + 15, c + 18, c + 21, 0, 0, 0, 0, 0, 0, 0, 0);
+    const __m512i corner = _mm512_cvtepu32_epi64(
+      _mm512_castsi512_si256(_mm512_permutex2var_epi32(first16, pick, last8)));
+    const __m512i word = _mm512_add_epi64(_mm512_slli_epi64(corner, 1), corner);
+    x[c] = _mm512_i64gather_pd(word, words, 8);
+    y[c] = _mm512_i64gather_pd(word, words + 1, 8);
+    const __m512i keyAndOutcode = _mm512_i64gather_epi64(word, words + 2, 8);
+    key[c] = _mm256_castsi256_ps(_mm512_cvtepi64_epi32(keyAndOutcode));
+    outcodes =
+      _mm256_or_si256(outcodes, _mm512_cvtepi64_epi32(_mm512_srli_epi64(keyAndOutcode, 32)));
+  }
+  const __mmask8 scalar = _mm256_test_epi32_mask(outcodes, outcodes);
+  __m512d lowX = x[0], lowY = y[0], highX = x[0], highY = y[0];
+  for (int c = 1; c < 3; ++c)
+  {
+    lowX = _mm512_min_pd(x[c], lowX);
+    lowY = _mm512_min_pd(y[c], lowY);
+    highX = _mm512_max_pd(x[c], highX);
+    highY = _mm512_max_pd(y[c], highY);
+  }
+  const __m512d widths = _mm512_set1_pd(double(width)), heights = _mm512_set1_pd(double(height));
+  const __m256i columnBegin = FirstCentresAtOrAfter8(lowX, widths);
+  const __m256i rowBegin = FirstCentresAtOrAfter8(lowY, heights);
+  const __m256i columnEnd = FirstCentresAtOrAfter8(highX, widths);
+  const __m256i rowEnd = FirstCentresAtOrAfter8(highY, heights);
+  __mmask8 kept =
+    _mm256_mask_cmplt_epi32_mask(_mm256_cmplt_epi32_mask(rowBegin, rowEnd), columnBegin, columnEnd);
+  const __m512d zero = _mm512_setzero_pd();
+  if (cull)
+  {
+    __m512d area2 = zero;
+    for (int c = 0; c < 3; ++c)
+    {
+      const int n = c + 1 < 3 ? c + 1 : 0;
+      area2 =
+        _mm512_add_pd(area2, _mm512_sub_pd(_mm512_mul_pd(x[c], y[n]), _mm512_mul_pd(x[n], y[c])));
+    }
+    kept &= _mm512_cmp_pd_mask(area2, zero, _CMP_GT_OQ);
+  }
+  _mm256_store_si256(
+    reinterpret_cast<__m256i*>(out.BandFirst), _mm256_srli_epi32(rowBegin, bandShift));
+  _mm256_store_si256(reinterpret_cast<__m256i*>(out.BandLast),
+    _mm256_srli_epi32(_mm256_sub_epi32(rowEnd, _mm256_set1_epi32(1)), bandShift));
+  out.Scalar = scalar;
+  kept &= __mmask8(~scalar);
+  if (!deferBackFaces)
+  {
+    out.Front = kept;
+    out.Back = 0;
+    return;
+  }
+  const __m512d area2 =
+    _mm512_sub_pd(_mm512_mul_pd(_mm512_sub_pd(x[1], x[0]), _mm512_sub_pd(y[2], y[0])),
+      _mm512_mul_pd(_mm512_sub_pd(x[2], x[0]), _mm512_sub_pd(y[1], y[0])));
+  const __mmask8 back = kept & _mm512_cmp_pd_mask(area2, zero, _CMP_LT_OQ);
+  out.Front = kept & ~back;
+  out.Back = back;
+  if (!back)
+  {
+    return;
+  }
+  // MakeBackFace.
+  const __m512d side = Max8(_mm512_sub_pd(highX, lowX), _mm512_sub_pd(highY, lowY));
+  const __m512d far = _mm512_set1_pd(16384.0), minusFar = _mm512_set1_pd(-16384.0);
+  const __m256 signBit = _mm256_set1_ps(-0.0f);
+  const __m256 size0 = _mm256_andnot_ps(signBit, key[0]);
+  const __m256 size1 = _mm256_andnot_ps(signBit, key[1]);
+  const __m256 size2 = _mm256_andnot_ps(signBit, key[2]);
+  const __m256 largest = Max8(Max8(size0, size1), size2);
+  const __mmask8 drawable = _mm512_cmp_pd_mask(side, _mm512_set1_pd(1.0 / 16.0), _CMP_GE_OQ) &
+    _mm512_cmp_pd_mask(_mm512_andnot_pd(_mm512_set1_pd(-0.0), area2),
+      _mm512_mul_pd(_mm512_mul_pd(_mm512_set1_pd(1e-6), side), side), _CMP_GE_OQ) &
+    _mm512_cmp_pd_mask(lowX, minusFar, _CMP_GE_OQ) &
+    _mm512_cmp_pd_mask(lowY, minusFar, _CMP_GE_OQ) & _mm512_cmp_pd_mask(highX, far, _CMP_LE_OQ) &
+    _mm512_cmp_pd_mask(highY, far, _CMP_LE_OQ) &
+    _mm256_cmp_ps_mask(largest, _mm256_set1_ps(std::numeric_limits<float>::min()), _CMP_GE_OQ);
+  const __m256 margin =
+    _mm256_mul_ps(_mm256_set1_ps(1e-5f), _mm256_add_ps(_mm256_add_ps(size0, size1), size2));
+  const __m256 spread = _mm256_mul_ps(_mm256_set1_ps(1e-2f),
+    _mm256_add_ps(_mm256_andnot_ps(signBit, _mm256_sub_ps(key[1], key[0])),
+      _mm256_andnot_ps(signBit, _mm256_sub_ps(key[2], key[0]))));
+  const __m256 nearest =
+    _mm256_add_ps(_mm256_add_ps(Max8(Max8(key[0], key[1]), key[2]), margin), spread);
+  _mm256_store_ps(out.Nearest,
+    _mm256_mask_blend_ps(
+      drawable, _mm256_set1_ps(std::numeric_limits<float>::infinity()), nearest));
+  const __m256i one = _mm256_set1_epi32(1);
+  _mm256_store_si256(
+    reinterpret_cast<__m256i*>(out.RowLow), _mm256_maskz_sub_epi32(drawable, FloorsOf8(lowY), one));
+  _mm256_store_si256(reinterpret_cast<__m256i*>(out.RowHigh),
+    _mm256_maskz_add_epi32(drawable, FloorsOf8(highY), one));
+  _mm256_store_si256(reinterpret_cast<__m256i*>(out.ColumnLow),
+    _mm256_maskz_sub_epi32(drawable, FloorsOf8(lowX), one));
+  _mm256_store_si256(reinterpret_cast<__m256i*>(out.ColumnHigh),
+    _mm256_maskz_add_epi32(drawable, FloorsOf8(highX), one));
+}
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ < 13
+#pragma GCC diagnostic pop
+#endif
+#endif
+
 } // namespace
 
 void Renderer::PrepareBins(const Frame& f)
@@ -1021,7 +1209,30 @@ void Renderer::BinTriangles(const Frame& f, std::size_t chunkBegin, std::size_t 
     const std::size_t last = std::min(first + kChunkSize, mesh.Triangles.size());
     std::vector<std::uint32_t>* front = this->Bins[chunk].data();
     std::vector<BackFace>* back = this->BackBins[chunk].data();
-    for (std::size_t t = first; t < last; ++t)
+    auto binFront = [front](std::size_t t, unsigned bandFirst, unsigned bandLast)
+    {
+      for (unsigned band = bandFirst; band <= bandLast; ++band)
+      {
+        front[band].push_back(static_cast<std::uint32_t>(t));
+      }
+    };
+    auto binBack = [back](const BackFace& face, unsigned bandFirst, unsigned bandLast)
+    {
+      for (unsigned band = bandFirst; band <= bandLast; ++band)
+      {
+        // Field by field from registers: push_back(face) stored the fields to the stack
+        // one by one and loaded them as one 16-byte copy, a store-forwarding stall that
+        // cost binning 15% of its time.
+        BackFace& slot = back[band].emplace_back();
+        slot.Triangle = face.Triangle;
+        slot.Nearest = face.Nearest;
+        slot.ColumnLow = face.ColumnLow;
+        slot.ColumnHigh = face.ColumnHigh;
+        slot.RowLow = face.RowLow;
+        slot.RowHigh = face.RowHigh;
+      }
+    };
+    auto bin = [&](std::size_t t)
     {
       const glm::u32vec3& tri = triangles[t];
       const unsigned o0 = vertices[tri[0]].Outcode;
@@ -1029,7 +1240,7 @@ void Renderer::BinTriangles(const Frame& f, std::size_t chunkBegin, std::size_t 
       const unsigned o2 = vertices[tri[2]].Outcode;
       if (o0 & o1 & o2)
       {
-        continue; // wholly in front of the near plane or beyond the far plane
+        return; // wholly in front of the near plane or beyond the far plane
       }
       glm::dvec2 window[kMaxClippedVertices];
       int corners = 3;
@@ -1053,7 +1264,7 @@ void Renderer::BinTriangles(const Frame& f, std::size_t chunkBegin, std::size_t 
       }
       if (corners < 3)
       {
-        continue;
+        return;
       }
 #if defined(__SSE2__)
       // x and y in the two lanes of one register: the same min, max, truncation and
@@ -1090,13 +1301,13 @@ void Renderer::BinTriangles(const Frame& f, std::size_t chunkBegin, std::size_t 
         }
         if (!(area2 > 0.0))
         {
-          continue;
+          return;
         }
       }
       // Bounding box in pixel centres: a triangle that holds no centre is dropped here.
       if (rowBegin >= rowEnd || columnBegin >= columnEnd)
       {
-        continue;
+        return;
       }
       // Rows are non-negative here: their band is a plain shift.
       const unsigned bandFirst = unsigned(rowBegin) >> bandShift;
@@ -1112,26 +1323,62 @@ void Renderer::BinTriangles(const Frame& f, std::size_t chunkBegin, std::size_t 
         _mm_storeu_pd(&low.x, lowPair);
         _mm_storeu_pd(&high.x, highPair);
 #endif
-        const BackFace face = MakeBackFace(static_cast<std::uint32_t>(t), key, area2, low, high);
-        for (unsigned band = bandFirst; band <= bandLast; ++band)
-        {
-          // Field by field from registers: push_back(face) stored the fields to the stack
-          // one by one and loaded them as one 16-byte copy, a store-forwarding stall that
-          // cost binning 15% of its time.
-          BackFace& slot = back[band].emplace_back();
-          slot.Triangle = face.Triangle;
-          slot.Nearest = face.Nearest;
-          slot.ColumnLow = face.ColumnLow;
-          slot.ColumnHigh = face.ColumnHigh;
-          slot.RowLow = face.RowLow;
-          slot.RowHigh = face.RowHigh;
-        }
-        continue;
+        binBack(
+          MakeBackFace(static_cast<std::uint32_t>(t), key, area2, low, high), bandFirst, bandLast);
+        return;
       }
-      for (unsigned band = bandFirst; band <= bandLast; ++band)
+      binFront(t, bandFirst, bandLast);
+    };
+#if SCANSHADE_AVX512_SCAN
+    // Eight at a time where scan conversion runs in AVX-512, binned in input order lane by lane,
+    // so that the bins are the scalar loop's. The scalar body, for the octets' clipped lanes and
+    // the tail, is written once: with two copies GCC stopped inlining MakeBackFace and the bins'
+    // push_back into the portable build's loop.
+    BinnedOctet octet;
+    bool inOctet = false;
+#endif
+    for (std::size_t t = first; t < last; ++t)
+    {
+#if SCANSHADE_AVX512_SCAN
+      const unsigned lane = unsigned(t - first) % 8;
+      if (lane == 0)
       {
-        front[band].push_back(static_cast<std::uint32_t>(t));
+        inOctet = f.Avx512Scan && t + 8 <= last;
+        if (inOctet)
+        {
+          BinTriangleOctet(
+            triangles + t, vertices, width, height, cull, deferBackFaces, bandShift, octet);
+        }
       }
+      if (inOctet)
+      {
+        const unsigned bit = 1u << lane;
+        const unsigned bandFirst = unsigned(octet.BandFirst[lane]);
+        const unsigned bandLast = unsigned(octet.BandLast[lane]);
+        if (octet.Front & bit)
+        {
+          binFront(t, bandFirst, bandLast);
+          continue;
+        }
+        if (octet.Back & bit)
+        {
+          BackFace face;
+          face.Triangle = static_cast<std::uint32_t>(t);
+          face.Nearest = octet.Nearest[lane];
+          face.ColumnLow = std::int16_t(octet.ColumnLow[lane]);
+          face.ColumnHigh = std::int16_t(octet.ColumnHigh[lane]);
+          face.RowLow = std::int16_t(octet.RowLow[lane]);
+          face.RowHigh = std::int16_t(octet.RowHigh[lane]);
+          binBack(face, bandFirst, bandLast);
+          continue;
+        }
+        if (!(octet.Scalar & bit))
+        {
+          continue; // dropped: no pixel centre in its box, or culled
+        }
+      }
+#endif
+      bin(t);
     }
     // At most (kFrontFaceCost + kBackFaceCost) kChunkSize: no overflow.
     std::uint32_t* costs = this->ChunkBandCosts.data() + chunk * std::size_t(f.Bands);
@@ -1582,26 +1829,6 @@ void SetUpTriangleBatch(TriangleBatch& b, int rowBegin, int rowEnd)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
-// FirstCentresAtOrAfter in eight lanes, clamped to [lowest, highest]: the same subtraction, max,
-// min, truncation and comparison lane by lane (vmaxpd, like maxpd, gives its second operand for
-// NaN), so the same integers.
-SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET __m256i FirstCentresAtOrAfter8(
-  __m512d coordinate, __m512d lowest, __m512d highest)
-{
-  const __m512d low = _mm512_max_pd(_mm512_sub_pd(coordinate, _mm512_set1_pd(0.5)), lowest);
-  const __m512d v = _mm512_min_pd(low, highest);
-  const __m256i truncated = _mm512_cvttpd_epi32(v);
-  const __mmask8 below = _mm512_cmp_pd_mask(_mm512_cvtepi32_pd(truncated), v, _CMP_LT_OQ);
-  return _mm256_mask_add_epi32(truncated, below, truncated, _mm256_set1_epi32(1));
-}
-
-// The same, clamped to [0, highest].
-SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET __m256i FirstCentresAtOrAfter8(
-  __m512d coordinate, __m512d highest)
-{
-  return FirstCentresAtOrAfter8(coordinate, _mm512_setzero_pd(), highest);
-}
-
 // SetUpTrianglePair in eight lanes: the same operations lane by lane, selects as mask blends
 // (which, like and/andnot/or, take one operand's bits) and comparisons with SSE2's predicates
 // (cmplt and cmple signalling, cmpneq unordered), so the values are SetUpTrianglePair's bit
