@@ -21,6 +21,24 @@
 using namespace scanshade;
 using coretest::SameBits;
 
+namespace
+{
+
+// mesh under a parallel view down -z of 2.6 by 2 units around the origin.
+Scene ParallelView(const TriangleMesh& mesh)
+{
+  Scene scene;
+  scene.Mesh = &mesh;
+  scene.View.Position = glm::dvec3(0, 0, 3);
+  scene.View.ViewDirection = glm::dvec3(0, 0, -1);
+  scene.View.Parallel = true;
+  scene.View.WorldToClip = glm::ortho(-1.3, 1.3, -1.0, 1.0, 1.0, 5.0) *
+    glm::lookAt(glm::dvec3(0, 0, 3), glm::dvec3(0.0), glm::dvec3(0, 1, 0));
+  return scene;
+}
+
+} // namespace
+
 int main()
 {
   const TriangleMesh sphere = coretest::UvSphere(24, 36);
@@ -290,13 +308,7 @@ int main()
         strips.Triangles.emplace_back(first, first + 3, first + 2);
       }
     }
-    Scene scene;
-    scene.Mesh = &strips;
-    scene.View.Position = glm::dvec3(0, 0, 3);
-    scene.View.ViewDirection = glm::dvec3(0, 0, -1);
-    scene.View.Parallel = true;
-    scene.View.WorldToClip = glm::ortho(-1.3, 1.3, -1.0, 1.0, 1.0, 5.0) *
-      glm::lookAt(glm::dvec3(0, 0, 3), glm::dvec3(0.0), glm::dvec3(0, 1, 0));
+    Scene scene = ParallelView(strips);
     Light light;
     scene.Lights = { light };
     RenderSettings settings;
@@ -350,13 +362,7 @@ int main()
           add(c, c + glm::dvec3(0.0, d, 0.0), glm::dvec3(800.0, c.y + 0.5 * d, -0.5));
       }
     }
-    Scene scene;
-    scene.Mesh = &mesh;
-    scene.View.Position = glm::dvec3(0, 0, 3);
-    scene.View.ViewDirection = glm::dvec3(0, 0, -1);
-    scene.View.Parallel = true;
-    scene.View.WorldToClip = glm::ortho(-1.3, 1.3, -1.0, 1.0, 1.0, 5.0) *
-      glm::lookAt(glm::dvec3(0, 0, 3), glm::dvec3(0.0), glm::dvec3(0, 1, 0));
+    Scene scene = ParallelView(mesh);
     scene.Lights = { Light() };
     RenderSettings settings;
     settings.Width = width;
