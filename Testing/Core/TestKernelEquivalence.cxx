@@ -322,10 +322,10 @@ int main()
     CHECK(SameBits(chosen, portable));
     CHECK(std::count(chosen.Mask.begin(), chosen.Mask.end(), 1) > 61 * 40);
   }
-  // Back faces behind a front-facing quad at the edges of the hidden test's guards, each over a
-  // pixel centre: tiny (side under 1/16 pixel), slivers, reaching far outside the image, and
-  // ordinary. Only the ordinary ones may be taken for hidden, and both builds' records must find
-  // the same faces hidden.
+  // Back faces behind a front-facing quad, each with a pixel centre in its box (so binned as a
+  // back-face record), most beyond one of the hidden test's guards: tiny (side under 1/16
+  // pixel), slivers, a corner beyond 16384 pixels, keys of zero. Only the ordinary ones may be
+  // taken for hidden, and both builds' records must find the same faces hidden.
   {
     TriangleMesh mesh;
     auto add = [&mesh](const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c)
@@ -338,31 +338,42 @@ int main()
       }
       mesh.Triangles.emplace_back(first, first + 1, first + 2);
     };
-    add({ -1.3, -1.0, 0.5 }, { 1.3, -1.0, 0.5 }, { 1.3, 1.0, 0.5 });
-    add({ -1.3, -1.0, 0.5 }, { 1.3, 1.0, 0.5 }, { -1.3, 1.0, 0.5 });
-    const int width = 61, height = 47; // 2.6 by 2 units under the parallel view below
-    const double pixel = 2.6 / width;
+    // The quad half a unit in front of the eye's plane, which the parallel view's near plane at
+    // -1 keeps (the key, minus the depth, is 0.5 there): nearer than every face below.
+    add({ -1.3, -1.0, 3.5 }, { 1.3, -1.0, 3.5 }, { 1.3, 1.0, 3.5 });
+    add({ -1.3, -1.0, 3.5 }, { 1.3, 1.0, 3.5 }, { -1.3, 1.0, 3.5 });
+    const int width = 61, height = 47; // 2.6 by 2 units under the view below
+    const double pixelX = 2.6 / width, pixelY = 2.0 / height;
+    int ordinary = 0;
     for (int t = 0; t < 189; ++t) // with the quad, 191: 23 octets and a tail of seven
     {
       // A pixel centre in the middle of the image, and corners wound clockwise (back faces).
       const glm::dvec3 c(
-        (10 + t % 40 + 0.5) * pixel - 1.3, (10 + t / 40 * 5 + 0.5) * pixel - 1.0, -0.5);
-      const double d = t % 4 == 0 ? 0.02 * pixel : 2.0 * pixel;
-      switch (t % 4)
+        (10 + t % 40 + 0.5) * pixelX - 1.3, (5 + t / 40 * 8 + 0.5) * pixelY - 1.0, -0.5);
+      const glm::dvec3 dx(2.0 * pixelX, 0.0, 0.0), dy(0.0, 2.0 * pixelY, 0.0);
+      switch (t % 5)
       {
-        case 0: // tiny
-        case 2: // ordinary
-          add(c + glm::dvec3(-d, -d, 0.0), c + glm::dvec3(0.0, d, 0.0), c + glm::dvec3(d, -d, 0.0));
+        case 0: // tiny: sides of 0.04 pixel
+          add(c - 0.01 * (dx + dy), c + 0.01 * dy, c + 0.01 * (dx - dy));
           break;
-        case 1: // a sliver across several pixels: twice its area 1e-8 of its box's side squared
-          add(c - glm::dvec3(d, d, 0.0), c + glm::dvec3(d, d, 0.0),
-            c + glm::dvec3(d * (1.0 + 1e-8), d, 0.0));
+        case 1: // a sliver across four pixels: twice its area 5e-9 of its box's side squared
+          add(c - dx - dy, c + dx + dy, c + dx * (1.0 + 1e-8) + dy);
           break;
-        default: // a corner 18,000 pixels to the right
-          add(c, c + glm::dvec3(0.0, d, 0.0), glm::dvec3(800.0, c.y + 0.5 * d, -0.5));
+        case 2: // ordinary, its corners at three depths
+          add(c - dx - dy + glm::dvec3(0.0, 0.0, 0.2), c + dy, c + dx - dy - glm::dvec3(0, 0, 0.2));
+          ++ordinary;
+          break;
+        case 3: // a corner at x = 800, about 18,800 pixels
+          add(c, c + dy, glm::dvec3(800.0, c.y + 0.5 * dy.y, -0.5));
+          break;
+        default: // in the eye's plane: keys of zero (the guard asks for one of at least FLT_MIN)
+          add(c - dx - dy + glm::dvec3(0, 0, 3.5), c + dy + glm::dvec3(0, 0, 3.5),
+            c + dx - dy + glm::dvec3(0, 0, 3.5));
       }
     }
     Scene scene = ParallelView(mesh);
+    scene.View.WorldToClip = glm::ortho(-1.3, 1.3, -1.0, 1.0, -1.0, 5.0) *
+      glm::lookAt(glm::dvec3(0, 0, 3), glm::dvec3(0.0), glm::dvec3(0, 1, 0));
     scene.Lights = { Light() };
     RenderSettings settings;
     settings.Width = width;
@@ -373,8 +384,11 @@ int main()
     settings.Instructions = InstructionLimit::SSE2;
     Renderer().Render(scene, settings, portable, &portableStats);
     CHECK(SameBits(chosen, portable));
+    CHECK(chosenStats.TrianglesClipped == 0);
     CHECK(chosenStats.BackFacesSkipped == portableStats.BackFacesSkipped);
-    CHECK(portableStats.BackFacesSkipped >= 47); // the ordinary ones, once a band they cross
+    // Each ordinary face is hidden in the one or two bands it crosses, and no other face.
+    CHECK(portableStats.BackFacesSkipped >= std::size_t(ordinary) &&
+      portableStats.BackFacesSkipped <= 2 * std::size_t(ordinary));
   }
   // Vertices at the edges of the number line, eight at a time and in the scalar tail: NaN,
   // infinite and huge coordinates, corners on the eye plane (w = 0) and behind the eye, normals
@@ -427,12 +441,16 @@ int main()
       settings.Width = 50;
       settings.Height = 40;
       settings.Mode = trial == 3 ? ShadingMode::Gouraud : ShadingMode::Phong;
+      settings.BackfaceCulling = trial == 1; // binning's culling on odd windows too
       FrameBuffer chosen, portable;
-      Renderer().Render(scene, settings, chosen);
+      RenderStats chosenStats, portableStats;
+      Renderer().Render(scene, settings, chosen, &chosenStats);
       settings.Instructions = InstructionLimit::SSE2;
-      Renderer().Render(scene, settings, portable);
+      Renderer().Render(scene, settings, portable, &portableStats);
       CHECK(SameBits(chosen, portable));
-      CHECK(std::count(chosen.Mask.begin(), chosen.Mask.end(), 1) > 400);
+      CHECK(chosenStats.TrianglesClipped == portableStats.TrianglesClipped);
+      CHECK(chosenStats.BackFacesSkipped == portableStats.BackFacesSkipped);
+      CHECK(std::count(chosen.Mask.begin(), chosen.Mask.end(), 1) > (trial == 1 ? 150 : 400));
     }
   }
   std::cout << compared << " scenes compared, specialised against general kernel, and lighting on "
