@@ -386,9 +386,9 @@ int main()
     CHECK(SameBits(chosen, portable));
     CHECK(chosenStats.TrianglesClipped == 0);
     CHECK(chosenStats.BackFacesSkipped == portableStats.BackFacesSkipped);
-    // Each ordinary face is hidden in the one or two bands it crosses, and no other face.
-    CHECK(portableStats.BackFacesSkipped >= std::size_t(ordinary) &&
-      portableStats.BackFacesSkipped <= 2 * std::size_t(ordinary));
+    // Each ordinary face lies within one band (rows 0-31 or 32-46), where it is hidden; no other
+    // face is.
+    CHECK(portableStats.BackFacesSkipped == std::size_t(ordinary));
   }
   // Vertices at the edges of the number line, eight at a time and in the scalar tail: NaN,
   // infinite and huge coordinates, corners on the eye plane (w = 0) and behind the eye, normals
