@@ -37,6 +37,24 @@ Scene ParallelView(const TriangleMesh& mesh)
   return scene;
 }
 
+// Renders scene with the widest instructions the CPU has (into chosen) and with SSE2 only, each
+// with a fresh renderer, and checks that the two agree: the same image bit for bit, the same
+// triangles clipped, and the same back faces found hidden (the same back-face records, band by
+// band). Returns the first render's figures.
+RenderStats CompareWithPortable(const Scene& scene, RenderSettings settings, FrameBuffer& chosen)
+{
+  FrameBuffer portable;
+  RenderStats chosenStats, portableStats;
+  settings.Instructions = InstructionLimit::None;
+  Renderer().Render(scene, settings, chosen, &chosenStats);
+  settings.Instructions = InstructionLimit::SSE2;
+  Renderer().Render(scene, settings, portable, &portableStats);
+  CHECK(SameBits(chosen, portable));
+  CHECK(chosenStats.TrianglesClipped == portableStats.TrianglesClipped);
+  CHECK(chosenStats.BackFacesSkipped == portableStats.BackFacesSkipped);
+  return chosenStats;
+}
+
 } // namespace
 
 int main()
@@ -263,18 +281,9 @@ int main()
         soup.Triangles.push_back(t % 2 == 0 ? triangle : copy);
       }
       scene.Mesh = &soup;
-      FrameBuffer chosen, portable;
-      settings.Instructions = InstructionLimit::None;
-      RenderStats stats;
-      Renderer().Render(scene, settings, chosen, &stats);
+      FrameBuffer chosen;
+      const RenderStats stats = CompareWithPortable(scene, settings, chosen);
       clipped += stats.TrianglesClipped;
-      settings.Instructions = InstructionLimit::SSE2;
-      RenderStats portableStats;
-      Renderer().Render(scene, settings, portable, &portableStats);
-      CHECK(SameBits(chosen, portable));
-      // The same back-face records: the same faces found hidden, band by band.
-      CHECK(stats.BackFacesSkipped == portableStats.BackFacesSkipped);
-      CHECK(stats.TrianglesClipped == portableStats.TrianglesClipped);
       skipped += stats.BackFacesSkipped;
       ++soups;
       tied += twice && std::count(chosen.Mask.begin(), chosen.Mask.end(), 1) > 0;
@@ -315,11 +324,8 @@ int main()
     settings.Width = 61;
     settings.Height = 47;
     settings.TwoSidedLighting = true;
-    FrameBuffer chosen, portable;
-    Renderer().Render(scene, settings, chosen);
-    settings.Instructions = InstructionLimit::SSE2;
-    Renderer().Render(scene, settings, portable);
-    CHECK(SameBits(chosen, portable));
+    FrameBuffer chosen;
+    CompareWithPortable(scene, settings, chosen);
     CHECK(std::count(chosen.Mask.begin(), chosen.Mask.end(), 1) > 61 * 40);
   }
   // Back faces behind a front-facing quad, each with a pixel centre in its box (so binned as a
@@ -378,17 +384,12 @@ int main()
     RenderSettings settings;
     settings.Width = width;
     settings.Height = height;
-    FrameBuffer chosen, portable;
-    RenderStats chosenStats, portableStats;
-    Renderer().Render(scene, settings, chosen, &chosenStats);
-    settings.Instructions = InstructionLimit::SSE2;
-    Renderer().Render(scene, settings, portable, &portableStats);
-    CHECK(SameBits(chosen, portable));
-    CHECK(chosenStats.TrianglesClipped == 0);
-    CHECK(chosenStats.BackFacesSkipped == portableStats.BackFacesSkipped);
+    FrameBuffer chosen;
+    const RenderStats stats = CompareWithPortable(scene, settings, chosen);
+    CHECK(stats.TrianglesClipped == 0);
     // Each ordinary face lies within one band (rows 0-31 or 32-46), where it is hidden; no other
-    // face is.
-    CHECK(portableStats.BackFacesSkipped == std::size_t(ordinary));
+    // face is (the same count in both builds, compared above).
+    CHECK(stats.BackFacesSkipped == std::size_t(ordinary));
   }
   // Vertices at the edges of the number line, eight at a time and in the scalar tail: NaN,
   // infinite and huge coordinates, corners on the eye plane (w = 0) and behind the eye, normals
@@ -442,14 +443,8 @@ int main()
       settings.Height = 40;
       settings.Mode = trial == 3 ? ShadingMode::Gouraud : ShadingMode::Phong;
       settings.BackfaceCulling = trial == 1; // binning's culling on odd windows too
-      FrameBuffer chosen, portable;
-      RenderStats chosenStats, portableStats;
-      Renderer().Render(scene, settings, chosen, &chosenStats);
-      settings.Instructions = InstructionLimit::SSE2;
-      Renderer().Render(scene, settings, portable, &portableStats);
-      CHECK(SameBits(chosen, portable));
-      CHECK(chosenStats.TrianglesClipped == portableStats.TrianglesClipped);
-      CHECK(chosenStats.BackFacesSkipped == portableStats.BackFacesSkipped);
+      FrameBuffer chosen;
+      CompareWithPortable(scene, settings, chosen);
       CHECK(std::count(chosen.Mask.begin(), chosen.Mask.end(), 1) > (trial == 1 ? 150 : 400));
     }
   }
