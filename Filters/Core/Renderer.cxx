@@ -985,15 +985,27 @@ struct BinnedOctet
   alignas(32) std::int32_t ColumnLow[8], ColumnHigh[8], RowLow[8], RowHigh[8];
 };
 
-// std::max(a, b) lane by lane, (a < b) ? b : a: NaN in either gives a.
-SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET __m512d Max8(__m512d a, __m512d b)
+// std::max(a, b) lane by lane, (a < b) ? b : a: NaN in either gives a (vmaxps and vmaxpd give
+// their second operand).
+SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET __m512d StdMax(__m512d a, __m512d b)
 {
   return _mm512_mask_blend_pd(_mm512_cmp_pd_mask(a, b, _CMP_LT_OQ), a, b);
 }
 
-SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET __m256 Max8(__m256 a, __m256 b)
+SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET __m256 StdMax(__m256 a, __m256 b)
 {
   return _mm256_mask_blend_ps(_mm256_cmp_ps_mask(a, b, _CMP_LT_OQ), a, b);
+}
+
+SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET __m512 StdMax(__m512 a, __m512 b)
+{
+  return _mm512_mask_blend_ps(_mm512_cmp_ps_mask(a, b, _CMP_LT_OQ), a, b);
+}
+
+// std::min(a, b) lane by lane, (b < a) ? b : a: NaN in either gives a.
+SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET __m512 StdMin(__m512 a, __m512 b)
+{
+  return _mm512_mask_blend_ps(_mm512_cmp_ps_mask(b, a, _CMP_LT_OQ), a, b);
 }
 
 // FloorOf lane by lane: truncation, less one where it rounded up.
@@ -1095,13 +1107,13 @@ SCANSHADE_AVX512_TARGET void BinTriangleOctet(const glm::u32vec3* triangles,
     return;
   }
   // MakeBackFace.
-  const __m512d side = Max8(_mm512_sub_pd(highX, lowX), _mm512_sub_pd(highY, lowY));
+  const __m512d side = StdMax(_mm512_sub_pd(highX, lowX), _mm512_sub_pd(highY, lowY));
   const __m512d far = _mm512_set1_pd(16384.0), minusFar = _mm512_set1_pd(-16384.0);
   const __m256 signBit = _mm256_set1_ps(-0.0f);
   const __m256 size0 = _mm256_andnot_ps(signBit, key[0]);
   const __m256 size1 = _mm256_andnot_ps(signBit, key[1]);
   const __m256 size2 = _mm256_andnot_ps(signBit, key[2]);
-  const __m256 largest = Max8(Max8(size0, size1), size2);
+  const __m256 largest = StdMax(StdMax(size0, size1), size2);
   const __mmask8 drawable = _mm512_cmp_pd_mask(side, _mm512_set1_pd(1.0 / 16.0), _CMP_GE_OQ) &
     _mm512_cmp_pd_mask(_mm512_andnot_pd(_mm512_set1_pd(-0.0), area2),
       _mm512_mul_pd(_mm512_mul_pd(_mm512_set1_pd(1e-6), side), side), _CMP_GE_OQ) &
@@ -1115,7 +1127,7 @@ SCANSHADE_AVX512_TARGET void BinTriangleOctet(const glm::u32vec3* triangles,
     _mm256_add_ps(_mm256_andnot_ps(signBit, _mm256_sub_ps(key[1], key[0])),
       _mm256_andnot_ps(signBit, _mm256_sub_ps(key[2], key[0]))));
   const __m256 nearest =
-    _mm256_add_ps(_mm256_add_ps(Max8(Max8(key[0], key[1]), key[2]), margin), spread);
+    _mm256_add_ps(_mm256_add_ps(StdMax(StdMax(key[0], key[1]), key[2]), margin), spread);
   _mm256_store_ps(out.Nearest,
     _mm256_mask_blend_ps(
       drawable, _mm256_set1_ps(std::numeric_limits<float>::infinity()), nearest));
@@ -3068,8 +3080,8 @@ struct Renderer::Kernels
   // the scalar loop clamps them, a group of sixteen under its mask at a time: values one per
   // pixel from begin on, or Compacted, one per shown pixel, each group's expanded to its lanes in
   // a register. The scalar loop stored them one index at a time (a quarter of the shading pass's
-  // own time, 79k triangles). std::max(v, 0) is v < 0 ? 0 : v and std::min(m, 1) is 1 < m ? 1 :
-  // m, NaN and -0 included; vmaxps and vminps differ on NaN.
+  // own time, 79k triangles). The clamp is std::min(std::max(v, 0), 1) lane by lane (StdMin,
+  // StdMax), NaN and -0 included; vmaxps and vminps differ on NaN.
   template <bool Compacted>
   SCANSHADE_AVX512_TARGET static void StoreValuesAvx512(
     const Context& c, std::size_t begin, std::size_t end, const float* values)
@@ -3092,8 +3104,7 @@ struct Renderer::Kernels
       }
       if (c.Clamp)
       {
-        value = _mm512_mask_blend_ps(_mm512_cmp_ps_mask(value, zero, _CMP_LT_OQ), value, zero);
-        value = _mm512_mask_blend_ps(_mm512_cmp_ps_mask(one, value, _CMP_LT_OQ), value, one);
+        value = StdMin(StdMax(value, zero), one);
       }
       _mm512_mask_storeu_ps(c.Intensity + pixel, shown, value);
     }
