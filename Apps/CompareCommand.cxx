@@ -7,6 +7,7 @@
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
 #include <vtkImageDifference.h>
+#include <vtkImageExtractComponents.h>
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>
 #include <vtkPointData.h>
@@ -80,6 +81,19 @@ struct CompareOptions
   bool Exact = false;
 };
 
+// A grey image as three equal channels: vtkImageDifference before VTK 9.2 compares RGB images
+// only (a grey one gives its failure value, 1000). The errors are those of the grey image in
+// 9.2's per-component form: three channels' (d - T)+, summed and divided by 3 * 255, are one
+// channel's (d - T)+ / 255, and the shifts and averages compared are chosen by the same sums.
+vtkSmartPointer<vtkImageData> AsRgb(vtkImageData* grey)
+{
+  vtkNew<vtkImageExtractComponents> rgb;
+  rgb->SetInputData(grey);
+  rgb->SetComponents(0, 0, 0);
+  rgb->Update();
+  return rgb->GetOutput();
+}
+
 Comparison CompareImages(vtkImageData* test, vtkImageData* baseline, const CompareOptions& options)
 {
   const bool exact = options.Exact;
@@ -89,8 +103,8 @@ Comparison CompareImages(vtkImageData* test, vtkImageData* baseline, const Compa
   if (!result.Comparable)
     return result;
   vtkNew<vtkImageDifference> difference;
-  difference->SetInputData(test);
-  difference->SetImageData(baseline);
+  difference->SetInputData(AsRgb(test));
+  difference->SetImageData(AsRgb(baseline));
   difference->SetThreshold(exact ? 0 : options.PixelThreshold);
   difference->SetAllowShift(!exact && options.AllowShift);
   difference->SetAveraging(!exact && options.Averaging);

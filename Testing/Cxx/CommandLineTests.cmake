@@ -41,6 +41,9 @@ scanshade_add_rejection_tests("" ${cases})
 add_test(NAME CommandLine.ThreadDeterminism
   COMMAND "${CMAKE_COMMAND}" "-DSCANSHADE=$<TARGET_FILE:scanshade>" "-DOUTPUT_DIR=${out}"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectThreadDeterminism.cmake")
+add_test(NAME CommandLine.CompareThresholds
+  COMMAND "${CMAKE_COMMAND}" "-DSCANSHADE=$<TARGET_FILE:scanshade>" "-DOUTPUT_DIR=${out}/compare"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectCompareThresholds.cmake")
 add_test(NAME CommandLine.Help COMMAND scanshade render --help)
 set_tests_properties(CommandLine.Help PROPERTIES PASS_REGULAR_EXPRESSION "--attenuation")
 
