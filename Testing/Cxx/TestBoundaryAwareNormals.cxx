@@ -155,11 +155,23 @@ double AngleDeg(const Vec& a, const Vec& b)
   return vtkMath::DegreesFromRadians(std::atan2(Norm(Cross(a, b)), Dot(a, b)));
 }
 
+// A cell's point ids from the cell arrays, numbered as vtkPolyData numbers cells (verts, lines,
+// polys, strips): GetCellPoints builds the cell map, which VTK 9.1 refuses for the polygons of
+// fewer than three points the robustness test keeps, and then reads out of bounds.
 std::vector<vtkIdType> CellIds(vtkPolyData* pd, vtkIdType cell)
 {
-  vtkNew<vtkIdList> ids;
-  pd->GetCellPoints(cell, ids);
-  return std::vector<vtkIdType>(ids->begin(), ids->end());
+  for (vtkCellArray* cells : { pd->GetVerts(), pd->GetLines(), pd->GetPolys(), pd->GetStrips() })
+  {
+    const vtkIdType count = cells ? cells->GetNumberOfCells() : 0;
+    if (cell < count)
+    {
+      vtkNew<vtkIdList> ids;
+      cells->GetCellAtId(cell, ids);
+      return std::vector<vtkIdType>(ids->begin(), ids->end());
+    }
+    cell -= count;
+  }
+  return {};
 }
 
 bool AllUnitAndFinite(vtkPolyData* pd, double tol)

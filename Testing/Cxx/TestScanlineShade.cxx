@@ -15,6 +15,7 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkSMPTools.h>
 #include <vtkSphereSource.h>
 #include <vtkUnsignedCharArray.h>
 
@@ -22,6 +23,7 @@
 #include <cstring>
 #include <iostream>
 #include <limits>
+#include <string>
 #include <thread>
 
 namespace
@@ -162,9 +164,15 @@ int main()
       shade->SetNumberOfThreads(threads);
       shade->SetInputData(Sphere(0.0, 80));
       shade->Update();
-      // vtkSMPTools' STDThread backend uses at most one thread per hardware thread.
+      // The filter renders with STDThread where the backend is Sequential (ParaView's VTK), and
+      // STDThread uses at most one thread per hardware thread; TBB and OpenMP (Debian's VTK 9.1
+      // defaults to TBB) give the count asked for.
+      const std::string backend = vtkSMPTools::GetBackend();
       const int hardware = static_cast<int>(std::thread::hardware_concurrency());
-      CHECK(shade->GetLastNumberOfThreads() == std::min(threads, std::max(hardware, 1)));
+      const int expected = backend == "Sequential" || backend == "STDThread"
+        ? std::min(threads, std::max(hardware, 1))
+        : threads;
+      CHECK(shade->GetLastNumberOfThreads() == expected);
       images[threads - 1] = shade->GetOutput();
     }
     CHECK(SameArrays(images[0], images[1]));
