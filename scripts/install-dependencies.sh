@@ -2,6 +2,7 @@
 # Installs what ScanShade needs to build and test on Debian 12: ParaView 5.11's SDK with its
 # bundled VTK, OpenMesh, GLM, CMake and Ninja, and Xvfb with Mesa for the tests that open a
 # window. Never libvtk9-dev: it pulls python3-vtk9, which removes python3-paraview.
+# With arguments, installs those packages instead (scripts/plain-vtk.sh's).
 set -euo pipefail
 packages=(
   cmake ninja-build g++
@@ -11,6 +12,7 @@ packages=(
   xvfb xauth libgl1-mesa-dri
   clang libclang-rt-14-dev gnuplot-nox
 )
+[ $# -eq 0 ] || packages=("$@")
 missing=()
 for package in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" ||
