@@ -226,15 +226,16 @@ namespace
 // the units differ in cost (bands: a sphere covers ten of 1080p's 17, the middle ones most), of
 // equal estimated costs (SplitByCost). A task works through its home segment from the front,
 // then takes from the backs of the others. The home is the segment of the CPU the task runs
-// on: the same CPU then sets up the same vertices and bins and draws the same bands frame after
-// frame, so that what the last frame left of them (vertex records, bins, keys, the band's
-// visibility buffer and output rows) is in that CPU's own cache. Bands whose last frame ran on
-// the other vCPU took 20-25% longer to draw (79k triangles, 1920x1080, one thread moved between
-// the vCPUs frame by frame); with claims from one shared counter, 8 to 12 of 1080p's 17 bands
-// ran where they had run the frame before, with home segments 12 to 14. Each claim takes half
-// of what its segment has left, at least MinimumRun and at most MaximumRun granules (a granule
-// is one unit for up to 2^32 - 1 units): large runs first, so that claims are few, and small ones
-// at the end, so that the tasks reach the stage's end together.
+// on (for vertices and chunks, shifted by Renderer::HomeShift): the same CPU then sets up the
+// same vertices and bins and draws the same bands frame after frame, so that what the last frame
+// left of them (vertex records, bins, keys, the band's visibility buffer and output rows) is in
+// that CPU's own cache. Bands whose last frame ran on the other vCPU took 20-25% longer to draw
+// (79k triangles, 1920x1080, one thread moved between the vCPUs frame by frame); with claims from
+// one shared counter, 8 to 12 of 1080p's 17 bands ran where they had run the frame before, with
+// home segments 12 to 14. Each claim takes half of what its segment has left, at least MinimumRun
+// and at most MaximumRun granules (a granule is one unit for up to 2^32 - 1 units): large runs
+// first, so that claims are few, and small ones at the end, so that the tasks reach the stage's end
+// together.
 struct Stage
 {
   std::size_t Units;
@@ -267,8 +268,16 @@ struct Stage
         std::size_t(std::uint64_t(granules) * (s + 1) / this->Threads)));
     }
   }
+  // The first unit of each segment as the constructor splits them (before any claim).
+  std::size_t EvenFront(std::size_t s) const
+  {
+    const std::size_t granules = (this->Units + this->Granule - 1) / this->Granule;
+    return std::min(
+      this->Units, std::size_t(std::uint64_t(granules) * s / this->Threads) * this->Granule);
+  }
   // Segments of nearly equal summed cost, costs[u] that of unit u (Granule is 1 for so few).
-  void SplitByCost(const std::vector<std::size_t>& costs)
+  // Returns the first unit of each segment, and Units.
+  std::vector<std::size_t> SplitByCost(const std::vector<std::size_t>& costs)
   {
     assert(costs.size() == this->Units && this->Granule == 1);
     std::uint64_t total = 0;
@@ -278,8 +287,10 @@ struct Stage
     }
     std::size_t unit = 0;
     std::uint64_t before = 0;
+    std::vector<std::size_t> fronts(this->Threads + 1, this->Units);
     for (std::size_t s = 0; s < this->Threads; ++s)
     {
+      fronts[s] = unit;
       // Up to the unit boundary nearest its share of the cost; the last takes what is left.
       const std::size_t front = unit;
       const std::uint64_t target = total * (s + 1) / this->Threads;
@@ -290,6 +301,7 @@ struct Stage
       }
       this->Segments[s].Range.store(Pack(front, unit));
     }
+    return fronts;
   }
   // The home segment of a task that runs on cpu (any where it is not known).
   std::size_t HomeOf(int cpu, std::size_t task) const
@@ -365,6 +377,58 @@ private:
     }
   }
 };
+
+// The cyclic shift k under which the task whose bands are segment h, setting up vertex segment
+// and binning chunk segment (h + k) % threads, binned the most of what its own bands draw: the
+// sum over h of what chunk segment (h + k) % threads binned to band segment h (the chunk and
+// vertex orders of a mesh go together). Its bands then read vertex records and bins its own
+// core wrote, and the next frame's vertex stage writes lines its own core read last. On the
+// benchmark's sphere the even mapping is the worst: each chunk half binned 86-100% of its cost
+// to the other task's bands; shifted, two-thread frames took 3.49 -> 3.24, 3.45 -> 3.20 and
+// 3.36 -> 3.14 ms at 79k triangles and 23.66 -> 22.60, 23.43 -> 22.37 ms at 1.3M (1920x1080,
+// Phong, alternating blocks in one process). Ties keep current.
+std::size_t ChooseHomeShift(const std::vector<std::uint32_t>& chunkBandCosts, const Stage& chunks,
+  const std::vector<std::size_t>& bandFronts, std::size_t current)
+{
+  const std::size_t threads = chunks.Threads;
+  const std::size_t bands = bandFronts.back();
+  std::vector<std::uint64_t> votes(
+    threads * threads, 0); // [chunk segment * threads + band segment]
+  for (std::size_t s = 0; s < threads; ++s)
+  {
+    for (std::size_t chunk = chunks.EvenFront(s); chunk < chunks.EvenFront(s + 1); ++chunk)
+    {
+      const std::uint32_t* costs = chunkBandCosts.data() + chunk * bands;
+      for (std::size_t h = 0; h < threads; ++h)
+      {
+        for (std::size_t band = bandFronts[h]; band < bandFronts[h + 1]; ++band)
+        {
+          votes[s * threads + h] += costs[band];
+        }
+      }
+    }
+  }
+  auto score = [&](std::size_t k)
+  {
+    std::uint64_t sum = 0;
+    for (std::size_t h = 0; h < threads; ++h)
+    {
+      sum += votes[(h + k) % threads * threads + h];
+    }
+    return sum;
+  };
+  std::size_t best = current % threads;
+  std::uint64_t bestScore = score(best);
+  for (std::size_t k = 0; k < threads; ++k)
+  {
+    if (score(k) > bestScore)
+    {
+      best = k;
+      bestScore = score(k);
+    }
+  }
+  return best;
+}
 
 } // namespace
 
@@ -501,6 +565,7 @@ bool Renderer::Render(
   // (0: not yet, 1: splitting, 2: split) and the others spin until it has: the wait is a few
   // microseconds, where std::call_once put them to sleep and waking one took tens.
   std::atomic<int> bandsCosted{ 0 };
+  const std::size_t homeShift = this->HomeShiftThreads == this->Threads ? this->HomeShift : 0;
   // An exception in a task ends the frame: the others stop claiming and waiting, and the first
   // exception is rethrown here once the For is over (the frame buffer's stamp is already clear).
   std::atomic<bool> failed{ false };
@@ -525,14 +590,15 @@ bool Renderer::Render(
 #if defined(__linux__)
       cpu = sched_getcpu();
 #endif
-      const std::size_t home = vertices.HomeOf(cpu, task); // the same in every stage
+      const std::size_t home = vertices.HomeOf(cpu, task);       // of the bands
+      const std::size_t dataHome = (home + homeShift) % threads; // of vertices and chunks
       try
       {
-        vertices.Work(failed, home,
+        vertices.Work(failed, dataHome,
           [&](std::size_t begin, std::size_t end) { this->SetUpVertices(f, begin, end); });
         vertices.Await(failed);
         report(0.2);
-        chunks.Work(failed, home,
+        chunks.Work(failed, dataHome,
           [&](std::size_t begin, std::size_t end) { this->BinTriangles(f, begin, end); });
         chunks.Await(failed);
         report(0.3);
@@ -543,7 +609,9 @@ bool Renderer::Render(
         int unsplit = 0;
         if (bandsCosted.compare_exchange_strong(unsplit, 1, std::memory_order_acq_rel))
         {
-          bands.SplitByCost(this->BandCosts(f));
+          const std::vector<std::size_t> bandFronts = bands.SplitByCost(this->BandCosts(f));
+          this->HomeShift = ChooseHomeShift(this->ChunkBandCosts, chunks, bandFronts, homeShift);
+          this->HomeShiftThreads = this->Threads;
           bandsCosted.store(2, std::memory_order_release);
         }
         // A task that failed while splitting has said so, and the frame ends.

@@ -273,6 +273,11 @@ private:
   // 30-40 us of a 4 ms frame while every task waited (79k triangles, 1920x1080, 2 threads).
   std::vector<std::uint32_t> ChunkBandCosts;
   std::vector<std::size_t> BandSpanned;
+  // The task whose bands are segment h sets up vertex segment and bins chunk segment
+  // (h + HomeShift) % threads: the shift under which, in the last frame with as many threads,
+  // most of each chunk segment's binned cost fell in that task's own bands (Render).
+  std::size_t HomeShift = 0;
+  int HomeShiftThreads = 0;
 };
 
 } // namespace scanshade
