@@ -7,6 +7,7 @@
 // With two threads it ends with ScanShade's one thread, on each of the first two CPUs, against
 // two threads, in alternating blocks (AlternateThreads; --alternate-only runs just that).
 #include "vtkScanlinePolyDataMapper.h"
+#include "vtkScanlineRenderBridge.h"
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
@@ -28,6 +29,7 @@
 #include <cstring>
 #include <functional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <pthread.h>
@@ -149,6 +151,74 @@ bool PinTo(int cpu)
 #endif
 }
 
+// The machine's own ceiling for two threads: the mapper's frame rendered by the VTK-free core
+// (one thread, no vtkSMPTools) on cpu0 alone, on cpu1 alone, and on both at once as two
+// independent renders, each on its own pinned thread. Nothing is shared or waited for, so
+// what the two together deliver below the sum of their rates alone is the machine's: vCPUs
+// that share a physical core or its caches and memory with each other or with other guests.
+class IndependentRenders
+{
+public:
+  IndependentRenders(
+    vtkPolyData* mesh, vtkRenderer* renderer, vtkActor* actor, int width, int height)
+  {
+    std::string error;
+    const scanshade::MeshRequest request = scanshade::MakeMeshRequest(
+      scanshade::ShadingMode::Phong, 0, 30.0, true, nullptr, nullptr, true, nullptr, 1.0);
+    vtkCamera* camera = renderer->GetActiveCamera();
+    if (!this->Bridge.UpdateMesh(mesh, request, error) ||
+      !scanshade::ConvertLights(renderer->GetLights(), camera,
+        scanshade::MakeAttenuationOverride(scanshade::AttenuationLaw::FromLights, 1.0),
+        this->Input.Lights, error))
+    {
+      std::fprintf(stderr, "BenchRender: %s\n", error.c_str());
+      std::exit(1);
+    }
+    // As the mapper converts them (vtkScanlinePolyDataMapper::Render, default options).
+    this->Input.Mesh = &this->Bridge.GetMesh();
+    this->Input.View = scanshade::ConvertCamera(camera, double(width) / height);
+    this->Input.Surface = scanshade::ConvertProperty(actor->GetProperty(), renderer->GetAmbient());
+    this->Settings.Width = width;
+    this->Settings.Height = height;
+    this->Settings.Background = static_cast<float>(scanshade::Luminance(renderer->GetBackground()));
+  }
+  // Frame times of kBlock frames on each of cpus at once (each vector one cpu's).
+  std::vector<std::vector<double>> Block(const std::vector<int>& cpus, int frames)
+  {
+    std::vector<std::vector<double>> ms(cpus.size());
+    std::vector<std::thread> threads;
+    for (std::size_t k = 0; k < cpus.size(); ++k)
+    {
+      threads.emplace_back(
+        [&, k]()
+        {
+          PinTo(cpus[k]);
+          for (int f = 0; f < frames; ++f)
+          {
+            bool rendered = false;
+            ms[k].push_back(TimeMs([&]()
+              { rendered = this->Core[k].Render(this->Input, this->Settings, this->Frames[k]); }));
+            if (!rendered)
+            {
+              std::fprintf(stderr, "BenchRender: the core's render failed\n");
+              std::exit(1);
+            }
+          }
+        });
+    }
+    for (std::thread& thread : threads)
+      thread.join();
+    return ms;
+  }
+
+private:
+  scanshade::RenderBridge Bridge;
+  scanshade::Scene Input;
+  scanshade::RenderSettings Settings;
+  std::array<scanshade::Renderer, 2> Core;
+  std::array<scanshade::FrameBuffer, 2> Frames;
+};
+
 // One thread on each of the first two CPUs against two threads, ScanShade alone, in blocks
 // of frames that alternate within this process. The first frames of a block are dropped: the
 // other blocks evicted its buffers, and after a one-thread block the idle vCPU can take several
@@ -165,8 +235,9 @@ void AlternateThreads(int frames, const std::vector<int>& resolutions)
   constexpr int kBlock = 30, kDropped = 10;
   const int rounds = std::max(2, (frames + kBlock - kDropped - 1) / (kBlock - kDropped));
   std::printf("ScanShade alone, Phong, 1920x1080: one thread pinned to cpu0, to cpu1, and %d "
-              "threads, in alternating blocks of %d frames (the first %d of each dropped), %d "
-              "rounds, medians of %d frames\n",
+              "threads, then the core's one-thread frame on cpu0, on cpu1 and on both at once, "
+              "in alternating blocks of %d frames (the first %d of each dropped), %d rounds, "
+              "medians of %d frames\n",
     threads, kBlock, kDropped, rounds, rounds * (kBlock - kDropped));
   for (int resolution : resolutions)
   {
@@ -187,6 +258,9 @@ void AlternateThreads(int frames, const std::vector<int>& resolutions)
       mappers[k]->SetImageSize(1920, 1080);
       mappers[k]->SetNumberOfThreads(k < 2 ? 1 : threads);
     }
+    IndependentRenders independent(sphere->GetOutput(), renderer, actor, 1920, 1080);
+    // Core frames: alone on cpu0, alone on cpu1, and on cpu0 and cpu1 at once.
+    std::array<std::vector<double>, 4> core;
     bool pinned = true;
     for (int round = 0; round < rounds; ++round)
     {
@@ -201,8 +275,15 @@ void AlternateThreads(int frames, const std::vector<int>& resolutions)
             ms[k].push_back(t);
         }
       }
+      PinTo(-1);
+      const std::vector<std::vector<int>> placements = { { 0 }, { 1 }, { 0, 1 } };
+      for (std::size_t p = 0; p < placements.size(); ++p)
+      {
+        const auto block = independent.Block(placements[p], kBlock);
+        for (std::size_t k = 0; k < block.size(); ++k)
+          core[p + k].insert(core[p + k].end(), block[k].begin() + kDropped, block[k].end());
+      }
     }
-    PinTo(-1);
     const double cpu0 = Median(ms[0]), cpu1 = Median(ms[1]), many = Median(ms[2]);
     const double best = 1.0 / (1.0 / cpu0 + 1.0 / cpu1);
     std::printf("%-9lld 1 thread: %6.2f ms on cpu0, %6.2f ms on cpu1; %d threads %6.2f ms: "
@@ -210,6 +291,12 @@ void AlternateThreads(int frames, const std::vector<int>& resolutions)
       static_cast<long long>(sphere->GetOutput()->GetNumberOfPolys()), cpu0, cpu1, threads, many,
       cpu0 / many, cpu1 / many, 100.0 * best / many, best,
       pinned ? "" : " (pinning failed: the one-thread runs went where the system put them)");
+    const double alone0 = Median(core[0]), alone1 = Median(core[1]);
+    const double together0 = Median(core[2]), together1 = Median(core[3]);
+    std::printf("%-9s ceiling: the core alone %6.2f ms on cpu0, %6.2f ms on cpu1; two "
+                "independent renders at once %6.2f and %6.2f ms: %.0f%% of the summed rates\n",
+      "", alone0, alone1, together0, together1,
+      100.0 * (1.0 / together0 + 1.0 / together1) / (1.0 / alone0 + 1.0 / alone1));
   }
 }
 
