@@ -392,8 +392,8 @@ std::size_t ChooseHomeShift(const std::vector<std::uint32_t>& chunkBandCosts, co
 {
   const std::size_t threads = chunks.Threads;
   const std::size_t bands = bandFronts.back();
-  std::vector<std::uint64_t> votes(
-    threads * threads, 0); // [chunk segment * threads + band segment]
+  // votes[s * threads + h]: what chunk segment s binned to band segment h.
+  std::vector<std::uint64_t> votes(threads * threads, 0);
   for (std::size_t s = 0; s < threads; ++s)
   {
     for (std::size_t chunk = chunks.EvenFront(s); chunk < chunks.EvenFront(s + 1); ++chunk)
@@ -421,10 +421,11 @@ std::size_t ChooseHomeShift(const std::vector<std::uint32_t>& chunkBandCosts, co
   std::uint64_t bestScore = score(best);
   for (std::size_t k = 0; k < threads; ++k)
   {
-    if (score(k) > bestScore)
+    const std::uint64_t candidate = score(k);
+    if (candidate > bestScore)
     {
       best = k;
-      bestScore = score(k);
+      bestScore = candidate;
     }
   }
   return best;
@@ -686,6 +687,7 @@ bool Renderer::Render(
       local.TrianglesClipped += clipped;
     }
     local.Threads = this->Threads;
+    local.HomeShift = this->HomeShiftThreads == this->Threads ? this->HomeShift : 0;
     local.SetupMs = Milliseconds(start, setUp);
     local.BinningMs = Milliseconds(setUp, binned);
     const double passMs = Milliseconds(binned, shaded);

@@ -117,6 +117,9 @@ struct RenderStats
   std::size_t BackFacesSkipped = 0;
   std::size_t PixelsShaded = 0;
   int Threads = 1;
+  // The shift of the next frame's vertex and chunk homes (Renderer::HomeShift), chosen by this
+  // frame's binning; 0 with one thread.
+  std::size_t HomeShift = 0;
   double SetupMs = 0.0;
   double BinningMs = 0.0;
   // Scan conversion and shading run as one parallel pass; its wall time is split as the

@@ -391,6 +391,10 @@ int main()
     const TriangleMesh big = coretest::UvSphere(120, 160);
     Scene large = scene;
     large.Mesh = &big;
+    TriangleMesh reversed = big;
+    std::reverse(reversed.Triangles.begin(), reversed.Triangles.end());
+    Scene reversedLarge = scene;
+    reversedLarge.Mesh = &reversed;
     RenderSettings tall = settings;
     tall.Width = 320;
     tall.Height = 700;
@@ -426,9 +430,33 @@ int main()
         Renderer several;
         several.SetParallelFor(threadsFor(threadCount, late), int(threadCount));
         FrameBuffer threaded;
+        RenderStats stats;
+        several.Render(large, tall, threaded, &stats);
+        CHECK(SameBits(sequential, threaded));
+        CHECK(stats.HomeShift < threadCount);
+        // The next frame sets up vertices and bins chunks where the bands that drew them ran.
         several.Render(large, tall, threaded);
         CHECK(SameBits(sequential, threaded));
       }
+      // The shift follows the mesh: with the triangles in reverse order, each chunk segment's
+      // triangles fall in the other task's bands, and the shift is the other one. Both frames
+      // after the first then run shifted homes against unshifted ones.
+      FrameBuffer reversedSequential;
+      Renderer().Render(reversedLarge, tall, reversedSequential);
+      std::size_t shifts[2] = {};
+      const Scene* meshes[2] = { &large, &reversedLarge };
+      for (int k = 0; k < 2; ++k)
+      {
+        Renderer two;
+        two.SetParallelFor(threadsFor(2, -1), 2);
+        FrameBuffer threaded;
+        RenderStats stats;
+        two.Render(*meshes[k], tall, threaded, &stats);
+        shifts[k] = stats.HomeShift;
+        two.Render(*meshes[k], tall, threaded);
+        CHECK(SameBits(k == 0 ? sequential : reversedSequential, threaded));
+      }
+      CHECK(shifts[0] != shifts[1]);
     }
 
     // An exception in one task (here the progress callback, between stages on the calling
