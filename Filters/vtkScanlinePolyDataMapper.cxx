@@ -140,40 +140,21 @@ bool vtkScanlinePolyDataMapper::Render(vtkRenderer* renderer, vtkActor* actor, c
     return false;
   }
 
-  const double aspect = size[1] > 0 ? double(size[0]) / size[1] : 1.0;
-  vtkCamera* camera = renderer->GetActiveCamera();
   scanshade::Scene scene;
-  scene.View = scanshade::ConvertCamera(camera, aspect);
-  if (!scanshade::ConvertLights(renderer->GetLights(), camera,
+  scanshade::RenderSettings settings;
+  if (!scanshade::ConvertActor(renderer, actor,
         scanshade::MakeAttenuationOverride(
           static_cast<scanshade::AttenuationLaw>(this->AttenuationMode), this->AttenuationK),
-        scene.Lights, error))
+        size, scene, settings, error))
   {
     vtkErrorMacro(<< error);
     return false;
   }
-  scene.Surface = scanshade::ConvertProperty(property, renderer->GetAmbient());
   scene.Bump = this->Bridge->GetHeightMap();
   scene.BumpScale = static_cast<float>(this->BumpScale);
-  vtkMatrix4x4* matrix = actor->GetMatrix();
-  for (int row = 0; row < 4; ++row)
-  {
-    for (int column = 0; column < 4; ++column)
-    {
-      scene.ModelMatrix[column][row] = matrix->GetElement(row, column);
-    }
-  }
-
-  scanshade::RenderSettings settings;
-  settings.Width = size[0];
-  settings.Height = size[1];
-  settings.Mode = mode;
   settings.Interpolate = this->PerspectiveCorrect ? scanshade::Interpolation::PerspectiveCorrect
                                                   : scanshade::Interpolation::ScreenSpace;
   settings.ClampIntensity = this->ClampIntensity;
-  settings.Background = static_cast<float>(scanshade::Luminance(renderer->GetBackground()));
-  settings.TwoSidedLighting = renderer->GetTwoSidedLighting() != 0;
-  settings.BackfaceCulling = property->GetBackfaceCulling() != 0;
   if (!this->Bridge->Render(scene, settings, this->NumberOfThreads, this->Image, error))
   {
     vtkErrorMacro(<< error);

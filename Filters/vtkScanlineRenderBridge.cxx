@@ -3,6 +3,7 @@
 #include "vtkBoundaryAwareNormals.h"
 #include "vtkBumpNormals.h"
 
+#include <vtkActor.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
@@ -580,6 +581,35 @@ ShadingMode ShadingModeFromVTK(int interpolation)
   return interpolation == VTK_FLAT ? ShadingMode::Flat
     : interpolation == VTK_GOURAUD ? ShadingMode::Gouraud
                                    : ShadingMode::Phong;
+}
+
+bool ConvertActor(vtkRenderer* renderer, vtkActor* actor, const AttenuationOverride& attenuation,
+  const int size[2], Scene& scene, RenderSettings& settings, std::string& error)
+{
+  vtkProperty* property = actor->GetProperty();
+  vtkCamera* camera = renderer->GetActiveCamera();
+  const double aspect = size[1] > 0 ? double(size[0]) / size[1] : 1.0;
+  scene.View = ConvertCamera(camera, aspect);
+  if (!ConvertLights(renderer->GetLights(), camera, attenuation, scene.Lights, error))
+  {
+    return false;
+  }
+  scene.Surface = ConvertProperty(property, renderer->GetAmbient());
+  vtkMatrix4x4* matrix = actor->GetMatrix();
+  for (int row = 0; row < 4; ++row)
+  {
+    for (int column = 0; column < 4; ++column)
+    {
+      scene.ModelMatrix[column][row] = matrix->GetElement(row, column);
+    }
+  }
+  settings.Width = size[0];
+  settings.Height = size[1];
+  settings.Mode = ShadingModeFromVTK(property->GetInterpolation());
+  settings.Background = static_cast<float>(Luminance(renderer->GetBackground()));
+  settings.TwoSidedLighting = renderer->GetTwoSidedLighting() != 0;
+  settings.BackfaceCulling = property->GetBackfaceCulling() != 0;
+  return true;
 }
 
 MeshRequest MakeMeshRequest(ShadingMode mode, int normalsSource, double featureAngle,

@@ -18,12 +18,14 @@
 #include <string>
 #include <vector>
 
+class vtkActor;
 class vtkCamera;
 class vtkDataObject;
 class vtkImageData;
 class vtkLightCollection;
 class vtkPolyData;
 class vtkProperty;
+class vtkRenderer;
 
 namespace scanshade
 {
@@ -102,6 +104,14 @@ Material ConvertProperty(vtkProperty* property, const double rendererAmbient[3])
 
 /// The shading mode for vtkProperty's interpolation constant (VTK_PBR is shaded as Phong).
 ShadingMode ShadingModeFromVTK(int interpolation);
+
+/// What vtkScanlinePolyDataMapper renders for an actor in a renderer into an image of size[0] x
+/// size[1]: the camera, lights, material and the actor's matrix into scene (its mesh and bump
+/// map are the caller's), the mode, background, two-sided lighting and back-face culling into
+/// settings (interpolation and clamping stay as they are). False with the reason in error where
+/// a light is unusable.
+bool ConvertActor(vtkRenderer* renderer, vtkActor* actor, const AttenuationOverride& attenuation,
+  const int size[2], Scene& scene, RenderSettings& settings, std::string& error);
 
 /// The mesh a render needs, from the options vtkScanlineShade and the mapper share: no point
 /// normals for flat shading; a bump image per pixel (or per facet) unless shading is Gouraud

@@ -261,19 +261,16 @@ struct Stage
     , Granule(units > kMaxGranules ? (units + kMaxGranules - 1) / kMaxGranules : 1)
     , Segments(std::make_unique<Segment[]>(this->Threads))
   {
-    const std::size_t granules = (units + this->Granule - 1) / this->Granule;
     for (std::size_t s = 0; s < this->Threads; ++s)
     {
-      this->Segments[s].Range.store(Pack(std::size_t(std::uint64_t(granules) * s / this->Threads),
-        std::size_t(std::uint64_t(granules) * (s + 1) / this->Threads)));
+      this->Segments[s].Range.store(Pack(this->EvenFrontGranule(s), this->EvenFrontGranule(s + 1)));
     }
   }
-  // The first unit of each segment as the constructor splits them (before any claim).
+  // The first unit of segment s as the constructor splits them (before any claim); Units for
+  // s = Threads.
   std::size_t EvenFront(std::size_t s) const
   {
-    const std::size_t granules = (this->Units + this->Granule - 1) / this->Granule;
-    return std::min(
-      this->Units, std::size_t(std::uint64_t(granules) * s / this->Threads) * this->Granule);
+    return std::min(this->Units, this->EvenFrontGranule(s) * this->Granule);
   }
   // Segments of nearly equal summed cost, costs[u] that of unit u (Granule is 1 for so few).
   // Returns the first unit of each segment, and Units.
@@ -292,14 +289,13 @@ struct Stage
     {
       fronts[s] = unit;
       // Up to the unit boundary nearest its share of the cost; the last takes what is left.
-      const std::size_t front = unit;
       const std::uint64_t target = total * (s + 1) / this->Threads;
       while (
         unit < this->Units && (s + 1 == this->Threads || 2 * before + costs[unit] <= 2 * target))
       {
         before += costs[unit++];
       }
-      this->Segments[s].Range.store(Pack(front, unit));
+      this->Segments[s].Range.store(Pack(fronts[s], unit));
     }
     return fronts;
   }
@@ -346,6 +342,12 @@ struct Stage
   }
 
 private:
+  // The constructor's split: segment s starts at granule s * granules / Threads.
+  std::size_t EvenFrontGranule(std::size_t s) const
+  {
+    const std::size_t granules = (this->Units + this->Granule - 1) / this->Granule;
+    return std::size_t(std::uint64_t(granules) * s / this->Threads);
+  }
   // 2^32 - 1 granules at most, so that a segment's ends pack into 64 bits.
   static constexpr std::size_t kMaxGranules = 0xffffffffu;
   static std::uint64_t Pack(std::size_t front, std::size_t back)
@@ -566,7 +568,8 @@ bool Renderer::Render(
   // (0: not yet, 1: splitting, 2: split) and the others spin until it has: the wait is a few
   // microseconds, where std::call_once put them to sleep and waking one took tens.
   std::atomic<int> bandsCosted{ 0 };
-  const std::size_t homeShift = this->HomeShiftThreads == this->Threads ? this->HomeShift : 0;
+  // The last frame's choice; one made for another thread count is only a worse guess.
+  const std::size_t homeShift = this->HomeShift % threads;
   // An exception in a task ends the frame: the others stop claiming and waiting, and the first
   // exception is rethrown here once the For is over (the frame buffer's stamp is already clear).
   std::atomic<bool> failed{ false };
@@ -612,7 +615,6 @@ bool Renderer::Render(
         {
           const std::vector<std::size_t> bandFronts = bands.SplitByCost(this->BandCosts(f));
           this->HomeShift = ChooseHomeShift(this->ChunkBandCosts, chunks, bandFronts, homeShift);
-          this->HomeShiftThreads = this->Threads;
           bandsCosted.store(2, std::memory_order_release);
         }
         // A task that failed while splitting has said so, and the frame ends.
@@ -687,7 +689,7 @@ bool Renderer::Render(
       local.TrianglesClipped += clipped;
     }
     local.Threads = this->Threads;
-    local.HomeShift = this->HomeShiftThreads == this->Threads ? this->HomeShift : 0;
+    local.HomeShift = this->HomeShift;
     local.SetupMs = Milliseconds(start, setUp);
     local.BinningMs = Milliseconds(setUp, binned);
     const double passMs = Milliseconds(binned, shaded);

@@ -277,10 +277,9 @@ private:
   std::vector<std::uint32_t> ChunkBandCosts;
   std::vector<std::size_t> BandSpanned;
   // The task whose bands are segment h sets up vertex segment and bins chunk segment
-  // (h + HomeShift) % threads: the shift under which, in the last frame with as many threads,
-  // most of each chunk segment's binned cost fell in that task's own bands (Render).
+  // (h + HomeShift) % threads: the shift under which, in the last frame, most of each chunk
+  // segment's binned cost fell in that task's own bands (Render).
   std::size_t HomeShift = 0;
-  int HomeShiftThreads = 0;
 };
 
 } // namespace scanshade

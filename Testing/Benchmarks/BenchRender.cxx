@@ -162,25 +162,21 @@ public:
   IndependentRenders(
     vtkPolyData* mesh, vtkRenderer* renderer, vtkActor* actor, int width, int height)
   {
+    // As the mapper renders them, with its default options.
     std::string error;
-    const scanshade::MeshRequest request = scanshade::MakeMeshRequest(
-      scanshade::ShadingMode::Phong, 0, 30.0, true, nullptr, nullptr, true, nullptr, 1.0);
-    vtkCamera* camera = renderer->GetActiveCamera();
-    if (!this->Bridge.UpdateMesh(mesh, request, error) ||
-      !scanshade::ConvertLights(renderer->GetLights(), camera,
-        scanshade::MakeAttenuationOverride(scanshade::AttenuationLaw::FromLights, 1.0),
-        this->Input.Lights, error))
+    const int size[2] = { width, height };
+    if (!scanshade::ConvertActor(renderer, actor,
+          scanshade::MakeAttenuationOverride(scanshade::AttenuationLaw::FromLights, 1.0), size,
+          this->Input, this->Settings, error) ||
+      !this->Bridge.UpdateMesh(mesh,
+        scanshade::MakeMeshRequest(
+          this->Settings.Mode, 0, 30.0, true, nullptr, nullptr, true, nullptr, 1.0),
+        error))
     {
       std::fprintf(stderr, "BenchRender: %s\n", error.c_str());
       std::exit(1);
     }
-    // As the mapper converts them (vtkScanlinePolyDataMapper::Render, default options).
     this->Input.Mesh = &this->Bridge.GetMesh();
-    this->Input.View = scanshade::ConvertCamera(camera, double(width) / height);
-    this->Input.Surface = scanshade::ConvertProperty(actor->GetProperty(), renderer->GetAmbient());
-    this->Settings.Width = width;
-    this->Settings.Height = height;
-    this->Settings.Background = static_cast<float>(scanshade::Luminance(renderer->GetBackground()));
   }
   // Frame times of kBlock frames on each of cpus at once (each vector one cpu's).
   std::vector<std::vector<double>> Block(const std::vector<int>& cpus, int frames)

@@ -4,18 +4,13 @@
 # passes only the same image. (VTK 9.1's vtkImageDifference compares RGB images only: a grey
 # one failed every comparison, its own too, until compare gave it three channels.)
 file(MAKE_DIRECTORY "${OUTPUT_DIR}")
-foreach(level IN ITEMS 100 102 103)
-  math(EXPR thousandths "${level} * 1000000 / 255")
-  # The background intensity level / 255 to six decimals: lround(v * 255) is level again.
-  string(LENGTH "${thousandths}" digits)
-  math(EXPR integer_digits "${digits} - 6")
-  string(SUBSTRING "${thousandths}" 0 ${integer_digits} whole)
-  string(SUBSTRING "${thousandths}" ${integer_digits} 6 fraction)
-  if(whole STREQUAL "")
-    set(whole 0)
-  endif()
+# Each level with its intensity, level / 255 to six decimals: lround(v * 255) gives it back.
+foreach(case IN ITEMS "100|0.392157" "102|0.400000" "103|0.403922")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 level)
+  list(GET parts 1 background)
   execute_process(COMMAND "${SCANSHADE}" render --source sphere --resolution 16 --size 64x64
-      --background "${whole}.${fraction}" -o "${OUTPUT_DIR}/background-${level}.png"
+      --background "${background}" -o "${OUTPUT_DIR}/background-${level}.png"
     RESULT_VARIABLE result ERROR_VARIABLE err)
   if(NOT result EQUAL 0)
     message(FATAL_ERROR "render failed: ${err}")
