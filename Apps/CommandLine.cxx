@@ -72,8 +72,7 @@ std::array<int, 2> ParseImageSize(const std::string& text, const std::string& op
   }
   const int width = ParseInteger(text.substr(0, x), option + " width", 1, 1 << 20);
   const int height = ParseInteger(text.substr(x + 1), option + " height", 1, 1 << 20);
-  constexpr long long cap = 16384LL * 16384LL;
-  if (static_cast<long long>(width) * height > cap)
+  if (static_cast<long long>(width) * height > kMaxImagePixels)
   {
     throw UsageError(
       option + " " + text + " is beyond the memory cap of 16384x16384 pixels (25 bytes a pixel)");

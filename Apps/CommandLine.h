@@ -22,6 +22,9 @@ struct RunError : std::runtime_error
   using std::runtime_error::runtime_error;
 };
 
+/// The cap on an image's pixels (--size, and images read): 16384 x 16384.
+constexpr long long kMaxImagePixels = 16384LL * 16384LL;
+
 double ParseNumber(const std::string& text, const std::string& option);
 int ParseInteger(const std::string& text, const std::string& option, int lowest, int highest);
 /// "a,b,c" or, when allowFourth, "a,b,c,d"; returns the count parsed (3 or 4).

@@ -9,15 +9,16 @@
 #include <vtkImageDifference.h>
 #include <vtkImageExtractComponents.h>
 #include <vtkNew.h>
-#include <vtkPNGWriter.h>
 #include <vtkPointData.h>
-#include <vtkXMLImageDataReader.h>
+#include <vtkUnsignedCharArray.h>
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+#include <sys/stat.h>
 
 namespace scanshade::app
 {
@@ -26,9 +27,10 @@ namespace
 
 struct Comparison
 {
-  bool Comparable = true; // same size
-  double Error = 0.0;     // vtkImageDifference's thresholded error, or differing values (exact)
+  std::string Incomparable; // why the two cannot be compared ("differ in size"), or empty
+  double Error = 0.0;       // vtkImageDifference's thresholded error, or differing values (exact)
   vtkSmartPointer<vtkImageData> Difference;
+  bool Comparable() const { return this->Incomparable.empty(); }
 };
 
 bool SameExtent(vtkImageData* a, vtkImageData* b)
@@ -40,35 +42,59 @@ bool SameExtent(vtkImageData* a, vtkImageData* b)
     (ea[5] - ea[4]) == (eb[5] - eb[4]);
 }
 
-// Counts differing values of every array the two .vti files share by name, bit for bit.
-Comparison CompareRawArrays(const std::string& testPath, const std::string& baselinePath)
+// Counts differing values of every array of the two .vti files, bit for bit; an array only one
+// of them has counts as one difference. The difference image is 255 where any array differs.
+Comparison CompareRawArrays(vtkImageData* test, vtkImageData* baseline)
 {
-  vtkNew<vtkXMLImageDataReader> test, baseline;
-  test->SetFileName(testPath.c_str());
-  baseline->SetFileName(baselinePath.c_str());
-  test->Update();
-  baseline->Update();
   Comparison result;
-  result.Comparable = SameExtent(test->GetOutput(), baseline->GetOutput());
-  if (!result.Comparable)
+  if (!SameExtent(test, baseline))
+  {
+    result.Incomparable = "the images differ in size";
     return result;
-  vtkPointData* a = test->GetOutput()->GetPointData();
-  vtkPointData* b = baseline->GetOutput()->GetPointData();
+  }
+  vtkPointData* a = test->GetPointData();
+  vtkPointData* b = baseline->GetPointData();
+  const vtkIdType pixels = test->GetNumberOfPoints();
+  vtkNew<vtkUnsignedCharArray> marks;
+  marks->SetNumberOfTuples(pixels);
+  marks->FillValue(0);
+  auto differs = [&](vtkDataArray* x, vtkDataArray* y)
+  {
+    if (!x || !y || x->GetDataType() != y->GetDataType() ||
+      x->GetNumberOfComponents() != y->GetNumberOfComponents() ||
+      x->GetNumberOfTuples() != pixels || y->GetNumberOfTuples() != pixels)
+    {
+      result.Error += 1.0;
+      marks->FillValue(255);
+      return;
+    }
+    const int components = x->GetNumberOfComponents();
+    const std::size_t bytes = std::size_t(x->GetDataTypeSize());
+    const auto* p = static_cast<const unsigned char*>(x->GetVoidPointer(0));
+    const auto* q = static_cast<const unsigned char*>(y->GetVoidPointer(0));
+    for (vtkIdType i = 0; i < pixels * components; ++i)
+    {
+      if (std::memcmp(p + i * bytes, q + i * bytes, bytes) != 0)
+      {
+        result.Error += 1.0;
+        marks->SetValue(i / components, 255);
+      }
+    }
+  };
   for (int k = 0; k < a->GetNumberOfArrays(); ++k)
   {
     vtkDataArray* x = a->GetArray(k);
-    vtkDataArray* y = x ? b->GetArray(x->GetName()) : nullptr;
-    if (!y || x->GetDataType() != y->GetDataType() || x->GetDataSize() != y->GetDataSize())
-    {
-      result.Error += 1.0;
-      continue;
-    }
-    const int bytes = x->GetDataTypeSize();
-    const auto* p = static_cast<const unsigned char*>(x->GetVoidPointer(0));
-    const auto* q = static_cast<const unsigned char*>(y->GetVoidPointer(0));
-    for (vtkIdType i = 0; i < x->GetDataSize(); ++i)
-      result.Error += std::memcmp(p + i * bytes, q + i * bytes, bytes) != 0 ? 1.0 : 0.0;
+    differs(x, x && x->GetName() ? b->GetArray(x->GetName()) : nullptr);
   }
+  for (int k = 0; k < b->GetNumberOfArrays(); ++k)
+  {
+    vtkDataArray* y = b->GetArray(k);
+    if (!y || !y->GetName() || !a->GetArray(y->GetName()))
+      differs(nullptr, y);
+  }
+  result.Difference = vtkSmartPointer<vtkImageData>::New();
+  result.Difference->SetExtent(test->GetExtent());
+  result.Difference->GetPointData()->SetScalars(marks);
   return result;
 }
 
@@ -81,12 +107,15 @@ struct CompareOptions
   bool Exact = false;
 };
 
-// A grey image as three equal channels: vtkImageDifference before VTK 9.2 compares RGB images
-// only (a grey one gives its failure value, 1000). The errors are those of the grey image in
-// 9.2's per-component form: three channels' (d - T)+, summed and divided by 3 * 255, are one
-// channel's (d - T)+ / 255, and the shifts and averages compared are chosen by the same sums.
+// A grey image as three equal channels (an RGB one as it is): vtkImageDifference before VTK 9.2
+// compares RGB images only (a grey one gives its failure value, 1000). The errors are those of the
+// grey image in 9.2's per-component form: three channels' (d - T)+, summed and divided by 3 * 255,
+// are one channel's (d - T)+ / 255, and the shifts and averages compared are chosen by the same
+// sums.
 vtkSmartPointer<vtkImageData> AsRgb(vtkImageData* grey)
 {
+  if (grey->GetNumberOfScalarComponents() == 3)
+    return grey;
   vtkNew<vtkImageExtractComponents> rgb;
   rgb->SetInputData(grey);
   rgb->SetComponents(0, 0, 0);
@@ -98,9 +127,11 @@ Comparison CompareImages(vtkImageData* test, vtkImageData* baseline, const Compa
 {
   const bool exact = options.Exact;
   Comparison result;
-  result.Comparable = SameExtent(test, baseline) &&
-    test->GetNumberOfScalarComponents() == baseline->GetNumberOfScalarComponents();
-  if (!result.Comparable)
+  if (!SameExtent(test, baseline))
+    result.Incomparable = "the images differ in size";
+  else if (test->GetNumberOfScalarComponents() != baseline->GetNumberOfScalarComponents())
+    result.Incomparable = "one image is grey, the other colour";
+  if (!result.Comparable())
     return result;
   vtkNew<vtkImageDifference> difference;
   difference->SetInputData(AsRgb(test));
@@ -122,6 +153,15 @@ Comparison CompareImages(vtkImageData* test, vtkImageData* baseline, const Compa
     result.Error = difference->GetThresholdedError();
   }
   return result;
+}
+
+// Whether two paths name one file (the same inode), or the same path when either does not exist.
+bool SameFile(const std::string& a, const std::string& b)
+{
+  struct stat x, y;
+  if (::stat(a.c_str(), &x) != 0 || ::stat(b.c_str(), &y) != 0)
+    return a == b;
+  return x.st_dev == y.st_dev && x.st_ino == y.st_ino;
 }
 
 // NAME.png, then VTK's alternates NAME_1.png, NAME_2.png, ... while they exist.
@@ -147,7 +187,11 @@ Compares a test image with a baseline (and its alternates BASELINE_1, BASELINE_2
 regression tests do). By default with vtkImageDifference's semantics: per-pixel threshold 105,
 shifts of a pixel and 3x3 averaging allowed; passes when the thresholded error is at most T
 (default 10, vtkTesting's). --exact passes only when every value is identical (two .vti files:
-every array, bit for bit). Exit status 0 on a match, 1 otherwise, 2 on a usage error.
+every array of either file, bit for bit). PNGs are 8-bit grey or colour (alpha is left out).
+Exit status 0 on a match, 1 otherwise, 2 on a usage error.
+
+  --diff OUT.png        on a failure, the difference image (two .vti files under --exact: 255
+                        where any array differs); never one of the images compared
 
   --pixel-threshold P   vtkImageDifference's per-pixel threshold (default 105)
   --no-shift            do not allow a one-pixel shift
@@ -185,47 +229,52 @@ int RunCompare(int argc, char** argv)
   }
   if (files.size() != 2)
     throw UsageError("compare needs a test image and a baseline");
+  const std::vector<std::string> baselines = Baselines(files[1]);
+  if (!diffPath.empty())
+  {
+    if (!HasExtension(diffPath, ".png"))
+      throw UsageError("--diff must name a .png file: '" + diffPath + "'");
+    // The difference image must never replace what is compared.
+    if (SameFile(diffPath, files[0]) ||
+      std::any_of(baselines.begin(), baselines.end(),
+        [&](const std::string& baseline) { return SameFile(diffPath, baseline); }))
+      throw UsageError("--diff '" + diffPath + "' would overwrite an image being compared");
+  }
   CapturingOutputWindow::Install();
   const bool rawArrays =
     options.Exact && HasExtension(files[0], ".vti") && HasExtension(files[1], ".vti");
-  vtkSmartPointer<vtkImageData> test = rawArrays ? nullptr : ReadGrey8(files[0]);
+  vtkSmartPointer<vtkImageData> test =
+    rawArrays ? ReadVtiForComparison(files[0]) : ReadForComparison(files[0]);
 
   Comparison best;
   std::string bestPath;
-  bool first = true;
-  for (const std::string& baseline : Baselines(files[1]))
+  for (const std::string& baseline : baselines)
   {
-    if (!std::ifstream(baseline).good())
-      throw RunError("cannot open the baseline '" + baseline + "'");
-    Comparison c = rawArrays ? CompareRawArrays(files[0], baseline)
-                             : CompareImages(test, ReadGrey8(baseline), options);
-    if (first || (c.Comparable && (!best.Comparable || c.Error < best.Error)))
+    Comparison c = rawArrays ? CompareRawArrays(test, ReadVtiForComparison(baseline))
+                             : CompareImages(test, ReadForComparison(baseline), options);
+    if (bestPath.empty() || (c.Comparable() && (!best.Comparable() || c.Error < best.Error)))
     {
       best = c;
       bestPath = baseline;
-      first = false;
     }
   }
   const bool pass =
-    best.Comparable && (options.Exact ? best.Error == 0.0 : best.Error <= options.Threshold);
+    best.Comparable() && (options.Exact ? best.Error == 0.0 : best.Error <= options.Threshold);
   std::ostringstream summary;
   summary << (pass ? "PASS " : "FAIL ") << files[0] << " vs " << bestPath << ": ";
-  if (!best.Comparable)
-    summary << "the images differ in size";
+  if (!best.Comparable())
+    summary << best.Incomparable;
   else if (options.Exact)
     summary << best.Error << " values differ (exact)";
   else
     summary << "thresholded error " << std::setprecision(4) << best.Error << " (threshold "
             << options.Threshold << ", per pixel " << options.PixelThreshold << ")";
-  if (!pass && !diffPath.empty() && best.Difference)
-  {
-    vtkNew<vtkPNGWriter> writer;
-    writer->SetInputData(best.Difference);
-    writer->SetFileName(diffPath.c_str());
-    writer->Write();
+  const bool writeDifference = !pass && !diffPath.empty() && best.Difference;
+  if (writeDifference)
     summary << "; difference image " << diffPath;
-  }
-  std::cout << summary.str() << "\n";
+  std::cout << summary.str() << std::endl;
+  if (writeDifference)
+    WritePng(best.Difference, diffPath); // throws (stderr, status 1) if it cannot
   return pass ? 0 : 1;
 }
 

@@ -1,9 +1,11 @@
 #include "ImageIO.h"
 
 #include "CommandLine.h"
+#include "VtkErrors.h"
 
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
+#include <vtkImageExtractComponents.h>
 #include <vtkNew.h>
 #include <vtkPNGReader.h>
 #include <vtkPNGWriter.h>
@@ -12,15 +14,110 @@
 #include <vtkXMLImageDataReader.h>
 #include <vtkXMLImageDataWriter.h>
 
+#include <png.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <unistd.h>
+#include <vector>
 
 namespace scanshade::app
 {
+namespace
+{
+
+// A temporary name beside path, in the same directory so that the rename is atomic, with the
+// extension kept (VTK's writers do not care, people looking do), and short enough for a file
+// name (NAME_MAX, 255) however long path's own is.
+std::string TemporaryBeside(const std::string& path, const char* extension)
+{
+  const std::size_t slash = path.rfind('/');
+  const std::size_t nameStart = slash == std::string::npos ? 0 : slash + 1;
+  return path.substr(0, nameStart) + path.substr(nameStart, 200) + ".partial-" +
+    std::to_string(::getpid()) + extension;
+}
+
+// Runs writer (its file name set to temporary) and renames temporary to path.
+void WriteThenRename(vtkImageWriter* pngWriter, vtkXMLImageDataWriter* xmlWriter,
+  const std::string& temporary, const std::string& path)
+{
+  int errorCode = 1;
+  if (pngWriter)
+  {
+    pngWriter->Write();
+    errorCode = static_cast<int>(pngWriter->GetErrorCode());
+  }
+  else
+  {
+    errorCode = xmlWriter->Write() ? static_cast<int>(xmlWriter->GetErrorCode()) : 1;
+  }
+  if (errorCode != 0 || std::rename(temporary.c_str(), path.c_str()) != 0)
+  {
+    std::remove(temporary.c_str());
+    throw RunError("cannot write '" + path + "'");
+  }
+}
+
+// vtkPNGReader crashes on some corrupt files (a bad IDAT checksum, a file cut short) and takes an
+// empty file for an empty image. libpng's simplified reader decodes the whole file first, as
+// grey (one byte a pixel, whatever the file holds), and says what is wrong.
+void CheckPngDecodes(const std::string& path)
+{
+  png_image image;
+  std::memset(&image, 0, sizeof(image));
+  image.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&image, path.c_str()))
+  {
+    throw RunError("cannot read '" + path + "' as PNG: " + image.message);
+  }
+  // The command line's own cap on an image's pixels (16384 x 16384, 256 MiB decoded here).
+  if (std::uint64_t(image.width) * image.height > kMaxImagePixels)
+  {
+    png_image_free(&image);
+    throw RunError("cannot read '" + path + "' as PNG: " + std::to_string(image.width) + "x" +
+      std::to_string(image.height) + " is more pixels than 16384x16384");
+  }
+  image.format = PNG_FORMAT_GRAY;
+  std::vector<png_byte> pixels(PNG_IMAGE_SIZE(image));
+  if (!png_image_finish_read(&image, nullptr, pixels.data(), 0, nullptr))
+  {
+    const std::string message = image.message;
+    png_image_free(&image);
+    throw RunError("cannot read '" + path + "' as PNG: " + message);
+  }
+}
+
+vtkSmartPointer<vtkImageData> ReadPng(const std::string& path)
+{
+  CheckPngDecodes(path);
+  vtkNew<vtkPNGReader> reader;
+  reader->SetFileName(path.c_str());
+  UpdateReader(reader, path);
+  vtkSmartPointer<vtkImageData> image = reader->GetOutput();
+  if (!image->GetPointData()->GetScalars())
+    throw RunError("cannot read '" + path + "' as PNG");
+  return image;
+}
+
+vtkSmartPointer<vtkImageData> ReadVti(const std::string& path)
+{
+  vtkNew<vtkXMLImageDataReader> reader;
+  reader->SetFileName(path.c_str());
+  UpdateReader(reader, path);
+  return reader->GetOutput();
+}
+
+void RequireReadable(const std::string& path)
+{
+  if (!std::ifstream(path).good())
+    throw RunError("cannot open '" + path + "'");
+}
+
+} // namespace
 
 bool HasExtension(const std::string& path, const std::string& extension)
 {
@@ -46,110 +143,91 @@ vtkSmartPointer<vtkImageData> ToGrey8(vtkImageData* frame)
   values->SetNumberOfTuples(intensity->GetNumberOfTuples());
   for (vtkIdType i = 0; i < intensity->GetNumberOfTuples(); ++i)
   {
-    const double v = std::min(std::max(intensity->GetComponent(i, 0), 0.0), 1.0);
+    // NaN (which lround may not take) as 0: the renderer never writes one, but a .vti may hold
+    // anything.
+    const double value = intensity->GetComponent(i, 0);
+    const double v = std::isnan(value) ? 0.0 : std::min(std::max(value, 0.0), 1.0);
     values->SetValue(i, static_cast<unsigned char>(std::lround(v * 255.0)));
   }
   grey->GetPointData()->SetScalars(values);
   return grey;
 }
 
+void WritePng(vtkImageData* image, const std::string& path)
+{
+  if (!HasExtension(path, ".png"))
+  {
+    throw UsageError("a PNG file name must end in .png: '" + path + "'");
+  }
+  const std::string temporary = TemporaryBeside(path, ".png");
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputData(image);
+  writer->SetFileName(temporary.c_str());
+  WriteThenRename(writer, nullptr, temporary, path);
+}
+
 void WriteImage(vtkImageData* frame, const std::string& path)
 {
-  const bool png = HasExtension(path, ".png");
-  if (!png && !HasExtension(path, ".vti"))
+  if (HasExtension(path, ".png"))
+  {
+    WritePng(ToGrey8(frame), path);
+    return;
+  }
+  if (!HasExtension(path, ".vti"))
   {
     throw UsageError("the output must end in .png or .vti: '" + path + "'");
   }
-  // The temporary name keeps the extension: VTK's writers do not care, people looking do.
-  const std::string temporary =
-    path + ".partial-" + std::to_string(::getpid()) + (png ? ".png" : ".vti");
-  int errorCode = 0;
-  if (png)
-  {
-    vtkNew<vtkPNGWriter> writer;
-    writer->SetInputData(ToGrey8(frame));
-    writer->SetFileName(temporary.c_str());
-    writer->Write();
-    errorCode = static_cast<int>(writer->GetErrorCode());
-  }
-  else
-  {
-    vtkNew<vtkXMLImageDataWriter> writer;
-    writer->SetInputData(frame);
-    writer->SetFileName(temporary.c_str());
-    errorCode = writer->Write() ? static_cast<int>(writer->GetErrorCode()) : 1;
-  }
-  if (errorCode != 0 || std::rename(temporary.c_str(), path.c_str()) != 0)
-  {
-    std::remove(temporary.c_str());
-    throw RunError("cannot write '" + path + "'");
-  }
+  const std::string temporary = TemporaryBeside(path, ".vti");
+  vtkNew<vtkXMLImageDataWriter> writer;
+  writer->SetInputData(frame);
+  writer->SetFileName(temporary.c_str());
+  WriteThenRename(nullptr, writer, temporary, path);
 }
 
 vtkSmartPointer<vtkImageData> ReadImage(const std::string& path)
 {
-  if (!std::ifstream(path).good())
-  {
-    throw RunError("cannot open '" + path + "'");
-  }
+  RequireReadable(path);
   vtkSmartPointer<vtkImageData> image;
   if (HasExtension(path, ".png"))
-  {
-    vtkNew<vtkPNGReader> reader;
-    reader->SetFileName(path.c_str());
-    reader->Update();
-    if (reader->GetErrorCode() != 0)
-      throw RunError("cannot read '" + path + "' as PNG");
-    image = reader->GetOutput();
-  }
+    image = ReadPng(path);
   else if (HasExtension(path, ".vti"))
-  {
-    vtkNew<vtkXMLImageDataReader> reader;
-    reader->SetFileName(path.c_str());
-    reader->Update();
-    if (reader->GetErrorCode() != 0)
-      throw RunError("cannot read '" + path + "' as VTI");
-    image = reader->GetOutput();
-  }
+    image = ReadVti(path);
   else
-  {
     throw UsageError("images must end in .png or .vti: '" + path + "'");
-  }
   if (!image->GetPointData()->GetScalars())
     throw RunError("'" + path + "' holds no scalars");
   return image;
 }
 
-vtkSmartPointer<vtkImageData> ReadGrey8(const std::string& path)
+vtkSmartPointer<vtkImageData> ReadForComparison(const std::string& path)
 {
-  if (!std::ifstream(path).good())
-  {
-    throw RunError("cannot open '" + path + "'");
-  }
-  if (HasExtension(path, ".png"))
-  {
-    vtkNew<vtkPNGReader> reader;
-    reader->SetFileName(path.c_str());
-    reader->Update();
-    vtkImageData* image = reader->GetOutput();
-    if (reader->GetErrorCode() != 0 || !image->GetPointData()->GetScalars())
-    {
-      throw RunError("cannot read '" + path + "' as PNG");
-    }
-    return image;
-  }
+  RequireReadable(path);
   if (HasExtension(path, ".vti"))
-  {
-    vtkNew<vtkXMLImageDataReader> reader;
-    reader->SetFileName(path.c_str());
-    reader->Update();
-    if (reader->GetErrorCode() != 0)
-    {
-      throw RunError("cannot read '" + path + "' as VTI");
-    }
-    return ToGrey8(reader->GetOutput());
-  }
-  throw UsageError("images must end in .png or .vti: '" + path + "'");
+    return ToGrey8(ReadVti(path));
+  if (!HasExtension(path, ".png"))
+    throw UsageError("images must end in .png or .vti: '" + path + "'");
+  vtkSmartPointer<vtkImageData> image = ReadPng(path);
+  vtkDataArray* scalars = image->GetPointData()->GetScalars();
+  if (scalars->GetDataType() != VTK_UNSIGNED_CHAR)
+    throw RunError("'" + path + "' is not an 8-bit PNG (compare's grey levels are 0..255)");
+  const int components = scalars->GetNumberOfComponents();
+  if (components != 2 && components != 4)
+    return image;
+  // Alpha is left out, as vtkTesting leaves it out of a render window's image.
+  vtkNew<vtkImageExtractComponents> colour;
+  colour->SetInputData(image);
+  if (components == 2)
+    colour->SetComponents(0);
+  else
+    colour->SetComponents(0, 1, 2);
+  colour->Update();
+  return colour->GetOutput();
+}
+
+vtkSmartPointer<vtkImageData> ReadVtiForComparison(const std::string& path)
+{
+  RequireReadable(path);
+  return ReadVti(path);
 }
 
 } // namespace scanshade::app

@@ -3,6 +3,7 @@
 #include "CommandLine.h"
 #include "Commands.h"
 #include "ImageIO.h"
+#include "MeshIO.h"
 #include "VtkErrors.h"
 
 #include "vtkScanlineShade.h"
@@ -12,22 +13,18 @@
 #include <vtkImageData.h>
 #include <vtkLight.h>
 #include <vtkNew.h>
-#include <vtkOBJReader.h>
-#include <vtkPLYReader.h>
 #include <vtkParametricFunctionSource.h>
 #include <vtkParametricTorus.h>
 #include <vtkPlaneSource.h>
 #include <vtkPolyData.h>
-#include <vtkPolyDataReader.h>
 #include <vtkRenderer.h>
-#include <vtkSTLReader.h>
 #include <vtkSmartPointer.h>
 #include <vtkSphereSource.h>
 #include <vtkTexturedSphereSource.h>
-#include <vtkXMLPolyDataReader.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
@@ -41,6 +38,10 @@ namespace scanshade::app
 {
 namespace
 {
+
+// 4096 x 4096 facets, about 33 million triangles: several GB in VTK's arrays and the renderer's.
+// VTK aborts the process when a source cannot allocate its cells, so the cap is the guard.
+constexpr int kMaxResolution = 4096;
 
 struct LightOption
 {
@@ -119,7 +120,7 @@ RenderOptions ParseRenderOptions(int argc, char** argv, int first, bool needOutp
       sourceGiven = true;
     }
     else if (option == "--resolution")
-      o.Resolution = ParseInteger(args.Value(option), option, 3, 20000);
+      o.Resolution = ParseInteger(args.Value(option), option, 3, kMaxResolution);
     else if (option == "--size")
       o.Size = ParseImageSize(args.Value(option), option);
     else if (option == "--mode")
@@ -208,46 +209,6 @@ RenderOptions ParseRenderOptions(int argc, char** argv, int first, bool needOutp
   return o;
 }
 
-template <class Reader>
-vtkSmartPointer<vtkPolyData> ReadWith(const std::string& path)
-{
-  vtkNew<Reader> reader;
-  reader->SetFileName(path.c_str());
-  // A reader that only warns (VTK's legacy reader on a NORMALS section shorter than the points:
-  // "Error reading ascii data") still reports success and pads the array: refuse that file too.
-  auto* window = CapturingOutputWindow::SafeDownCast(vtkOutputWindow::GetInstance());
-  if (window)
-    window->Clear();
-  reader->Update();
-  vtkSmartPointer<vtkPolyData> output = reader->GetOutput();
-  if (reader->GetErrorCode() != 0)
-    throw RunError("cannot read '" + path + "'");
-  if (window && !window->GetLastWarning().empty())
-    throw RunError("cannot read '" + path + "': " + window->GetLastWarning());
-  return output;
-}
-
-vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
-{
-  struct stat info;
-  if (::stat(path.c_str(), &info) != 0 || !S_ISREG(info.st_mode) || !std::ifstream(path).good())
-    throw RunError("cannot open '" + path + "'");
-  vtkSmartPointer<vtkPolyData> mesh;
-  if (HasExtension(path, ".vtp"))
-    mesh = ReadWith<vtkXMLPolyDataReader>(path);
-  else if (HasExtension(path, ".vtk"))
-    mesh = ReadWith<vtkPolyDataReader>(path);
-  else if (HasExtension(path, ".stl"))
-    mesh = ReadWith<vtkSTLReader>(path);
-  else if (HasExtension(path, ".ply"))
-    mesh = ReadWith<vtkPLYReader>(path);
-  else if (HasExtension(path, ".obj"))
-    mesh = ReadWith<vtkOBJReader>(path);
-  else
-    throw UsageError("unknown mesh format '" + path + "' (vtp, vtk, stl, ply or obj)");
-  return mesh;
-}
-
 vtkSmartPointer<vtkPolyData> BuiltInSource(const std::string& source, int resolution, bool textured)
 {
   vtkSmartPointer<vtkPolyData> mesh;
@@ -311,16 +272,41 @@ vtkSmartPointer<vtkCamera> MakeCamera(const RenderOptions& o, vtkPolyData* mesh)
   if (o.ViewAngle)
     camera->SetViewAngle(*o.ViewAngle);
   renderer->ResetCamera(bounds);
-  if (o.FocalPoint)
-    camera->SetFocalPoint(o.FocalPoint->data());
-  if (o.CameraPosition)
-    camera->SetPosition(o.CameraPosition->data());
-  if (o.ViewUp)
-    camera->SetViewUp(o.ViewUp->data());
-  const double* p = camera->GetPosition();
-  const double* f = camera->GetFocalPoint();
-  if (p[0] == f[0] && p[1] == f[1] && p[2] == f[2])
+  // Checked before vtkCamera sees them: it moves a focal point that coincides with the
+  // position by 1e-20 instead of refusing it.
+  std::array<double, 3> position, focal, up;
+  camera->GetPosition(position.data());
+  camera->GetFocalPoint(focal.data());
+  camera->GetViewUp(up.data());
+  position = o.CameraPosition.value_or(position);
+  focal = o.FocalPoint.value_or(focal);
+  up = o.ViewUp.value_or(up);
+  if (position == focal)
     throw UsageError("the camera position and the focal point coincide");
+  // Scaled by its largest component first, so that squares of huge coordinates do not overflow.
+  std::array<double, 3> direction{ focal[0] - position[0], focal[1] - position[1],
+    focal[2] - position[2] };
+  const double largest = std::max({ std::abs(direction[0]), std::abs(direction[1]),
+    std::abs(direction[2]), std::abs(up[0]), std::abs(up[1]), std::abs(up[2]) });
+  if (!std::isfinite(largest))
+    throw UsageError("the camera position and focal point are too far apart");
+  if (up == std::array<double, 3>{ 0.0, 0.0, 0.0 })
+    throw UsageError("--view-up must not be zero");
+  std::array<double, 3> d, u, cross;
+  for (int k = 0; k < 3; ++k)
+  {
+    d[k] = direction[k] / largest;
+    u[k] = up[k] / largest;
+  }
+  for (int k = 0; k < 3; ++k)
+    cross[k] = d[(k + 1) % 3] * u[(k + 2) % 3] - d[(k + 2) % 3] * u[(k + 1) % 3];
+  // |d x u| = |d| |u| sin(angle): within 1e-9 radians of parallel, no "up" is left.
+  if (std::hypot(cross[0], cross[1], cross[2]) <=
+    1e-9 * std::hypot(d[0], d[1], d[2]) * std::hypot(u[0], u[1], u[2]))
+    throw UsageError("--view-up must not be parallel to the view direction");
+  camera->SetFocalPoint(focal.data());
+  camera->SetPosition(position.data());
+  camera->SetViewUp(up.data());
   camera->OrthogonalizeViewUp();
   renderer->ResetCameraClippingRange(bounds);
   return camera;
@@ -462,7 +448,8 @@ Renders a mesh on the CPU with the lecture's flat, Gouraud or Phong shading.
 Scene
   --input FILE              a mesh: .vtp .vtk .stl .ply .obj
   --source NAME             sphere (default) | torus | cube | plane, with VTK's defaults
-  --resolution N            tessellation of the source (default 64; sphere: theta and phi)
+  --resolution N            tessellation of the source (default 64, at most 4096; sphere:
+                            theta and phi)
 Image and camera
   --size WxH                image size in pixels (default 512x512; cap 16384x16384)
   --camera-position x,y,z   --focal-point x,y,z   --view-up x,y,z   --view-angle DEG

@@ -4,6 +4,8 @@
 
 #include <vtkOutputWindow.h>
 
+class vtkAlgorithm;
+
 #include <string>
 
 namespace scanshade::app
@@ -16,9 +18,10 @@ public:
   vtkTypeMacro(CapturingOutputWindow, vtkOutputWindow);
 
   void DisplayText(const char* text) override;
-  /// The last error's own words ("point 3 has a non-finite coordinate"), or empty.
+  /// The first error's own words since Clear() ("point 3 has a non-finite coordinate"), or
+  /// empty: later errors are usually the executive's report of the same failure.
   const std::string& GetLastError() const { return this->LastError; }
-  /// The last warning's own words ("Error reading ascii data..."), or empty.
+  /// The first warning's own words since Clear() ("Error reading ascii data..."), or empty.
   const std::string& GetLastWarning() const { return this->LastWarning; }
   void Clear()
   {
@@ -36,5 +39,10 @@ private:
   std::string LastError;
   std::string LastWarning;
 };
+
+/// Updates a reader of path and throws RunError ("cannot read 'path': what the reader said")
+/// if it failed, reported an error, or warned (some readers only warn while they pad what a
+/// file lacks), through the installed capturing window.
+void UpdateReader(vtkAlgorithm* reader, const std::string& path);
 
 } // namespace scanshade::app

@@ -46,11 +46,10 @@ int main(int argc, char** argv)
   CapturingOutputWindow::Install();
   try
   {
-    if (command.empty() || command == "--help" || command == "-h" || command == "help")
-    {
-      PrintHelp();
-      return command.empty() ? 2 : 0;
-    }
+    if (command.empty())
+      throw UsageError("no command: render, demo or compare (see scanshade --help)");
+    if (command == "--help" || command == "-h" || command == "help")
+      return PrintHelp(), 0;
     if (command == "render")
     {
       if (WantsHelp(argc, argv))

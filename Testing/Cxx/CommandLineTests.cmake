@@ -70,5 +70,26 @@ set(extreme_cases
   "NegativeThreads|render^^--threads^^-1^^-o^^${out}/threads.png"
   "CameraOnFocalPoint|render^^--camera-position^^0,0,5^^--focal-point^^0,0,5^^-o^^${out}/eye.png"
   "NaNCamera|render^^--camera-position^^nan,0,5^^-o^^${out}/nan-camera.png"
-  "NaNBackground|render^^--background^^nan^^-o^^${out}/nan-background.png")
+  "NaNBackground|render^^--background^^nan^^-o^^${out}/nan-background.png"
+  "CameraAtFocalPointOrigin|render^^--camera-position^^0,0,0^^--focal-point^^0,0,0^^-o^^${out}/origin.png"
+  "ViewUpAlongView|render^^--camera-position^^0,0,5^^--view-up^^0,0,1^^-o^^${out}/up.png"
+  "ResolutionBeyondCap|render^^--resolution^^4097^^-o^^${out}/resolution.png"
+  # Files VTK's readers take on trust: they crashed the program, or lost data silently.
+  "TruncatedAsciiPly|render^^--input^^${bad}/short.ply^^-o^^${out}/short-ply.png"
+  "TruncatedBinaryPly|render^^--input^^${bad}/truncated-binary.ply^^-o^^${out}/binary-ply.png"
+  "HugePlyCount|render^^--input^^${bad}/huge-count.ply^^-o^^${out}/huge-ply.png"
+  "TruncatedBinaryStl|render^^--input^^${bad}/truncated.stl^^-o^^${out}/truncated-stl.png"
+  "NaNObjVertex|render^^--input^^${bad}/nan-vertex.obj^^-o^^${out}/nan-obj.png"
+  "ShortObjVertex|render^^--input^^${bad}/two-coordinates.obj^^-o^^${out}/short-obj.png"
+  "TruncatedPngBumpMap|render^^--bump-map^^${bad}/truncated.png^^-o^^${out}/truncated-png.png"
+  "EmptyPngBumpMap|render^^--bump-map^^${bad}/empty.png^^-o^^${out}/empty-png.png"
+  "CorruptPngCompare|compare^^${bad}/corrupt-data.png^^${bad}/corrupt-data.png"
+  "TruncatedVtiCompare|compare^^${bad}/truncated.vti^^${bad}/truncated.vti^^--exact")
 scanshade_add_rejection_tests(extreme ${extreme_cases})
+add_test(NAME CommandLine.RejectsNoCommand
+  COMMAND "${CMAKE_COMMAND}" "-DSCANSHADE=$<TARGET_FILE:scanshade>" "-DARGS="
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectRejected.cmake")
+add_test(NAME CommandLine.CompareSafety
+  COMMAND "${CMAKE_COMMAND}" "-DSCANSHADE=$<TARGET_FILE:scanshade>"
+    "-DDATA=${PROJECT_SOURCE_DIR}/Data/Compare" "-DOUTPUT_DIR=${out}/compare-safety"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectCompareSafety.cmake")
