@@ -96,11 +96,19 @@ int vtkScanlineShade::RequestInformation(
 int vtkScanlineShade::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
 {
-  // The bump map is sampled anywhere: ask for all of it, not for the output's extent.
+  // The bump map is sampled anywhere: ask for all of it (as vtkProbeFilter asks for its source),
+  // not for the output's extent nor for the piece the surface is asked for.
   if (vtkInformation* bumpInfo = inputVector[1]->GetInformationObject(0))
   {
-    bumpInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
-      bumpInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+    bumpInfo->Remove(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT());
+    if (bumpInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+    {
+      bumpInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
+        bumpInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+    }
+    bumpInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
+    bumpInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
+    bumpInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
   }
   return 1;
 }

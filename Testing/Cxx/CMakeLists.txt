@@ -4,7 +4,7 @@ find_program(SCANSHADE_XVFB_RUN xvfb-run)
 
 set(vtk_test_modules
   ScanShade::Filters VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
-  VTK::FiltersSources VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle
+  VTK::FiltersSources VTK::ImagingCore VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle
   VTK::RenderingFreeType)
 
 foreach(test IN ITEMS TestScanlineShade TestScanlinePolyDataMapper)

@@ -1,5 +1,6 @@
 // vtkScanlineShade in a VTK pipeline: output arrays and conventions, bad input reported with an
-// error and an empty image, composite input, and bit-identical images for any thread count.
+// error and an empty image, composite input, bump maps under piece requests, and bit-identical
+// images for any thread count.
 #include "vtkScanlineShade.h"
 
 #include "CoreTest.h"
@@ -15,8 +16,10 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkRTAnalyticSource.h>
 #include <vtkSMPTools.h>
 #include <vtkSphereSource.h>
+#include <vtkTexturedSphereSource.h>
 #include <vtkUnsignedCharArray.h>
 
 #include <cmath>
@@ -284,6 +287,44 @@ int main()
     CHECK(counter.Errors == 0);
     CHECK(shade->GetOutput()->GetNumberOfPoints() == 96 * 64);
     CHECK(CountMask(shade->GetOutput()) == 0);
+  }
+
+  // The bump map is read whole whatever piece of the surface is asked for: the piece renders as
+  // the same piece given with the whole height image as data. (vtkTexturedSphereSource makes
+  // the whole sphere as piece 0 and nothing for the others.)
+  {
+    vtkNew<vtkRTAnalyticSource> heights;
+    heights->SetWholeExtent(0, 63, 0, 63, 0, 0);
+    vtkNew<vtkTexturedSphereSource> sphere;
+    sphere->SetThetaResolution(24);
+    sphere->SetPhiResolution(24);
+    vtkNew<vtkCamera> camera;
+    camera->SetPosition(0.0, 0.0, 3.0);
+    camera->SetClippingRange(0.5, 10.0);
+    vtkNew<vtkScanlineShade> shade;
+    Configure(shade);
+    shade->SetCamera(camera);
+    shade->SetBumpScale(0.002);
+    shade->SetInputConnection(sphere->GetOutputPort());
+    shade->SetBumpMapConnection(heights->GetOutputPort());
+    shade->UpdatePiece(0, 2, 0);
+    const int* dims = heights->GetOutput()->GetDimensions();
+    CHECK(dims[0] == 64 && dims[1] == 64);
+
+    vtkNew<vtkPolyData> piece;
+    piece->DeepCopy(sphere->GetOutput());
+    vtkNew<vtkRTAnalyticSource> wholeSource;
+    wholeSource->SetWholeExtent(0, 63, 0, 63, 0, 0);
+    wholeSource->Update();
+    vtkNew<vtkScanlineShade> reference;
+    Configure(reference);
+    reference->SetCamera(camera);
+    reference->SetBumpScale(0.002);
+    reference->SetInputData(piece);
+    reference->SetBumpMapData(wholeSource->GetOutput());
+    reference->Update();
+    CHECK(CountMask(reference->GetOutput()) > 500);
+    CHECK(SameArrays(shade->GetOutput(), reference->GetOutput()));
   }
 
   return coretest::Finish();
