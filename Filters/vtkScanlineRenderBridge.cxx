@@ -328,6 +328,12 @@ private:
 
   bool ExtractTexCoords(vtkPolyData* input, TriangleMesh& leaf)
   {
+    if (leaf.Triangles.empty())
+    {
+      // Nothing is drawn, so nothing is looked up (an empty piece has no texture coordinates).
+      leaf.TexCoords.assign(leaf.Points.size(), glm::vec2(0.0f));
+      return true;
+    }
     vtkDataArray* tcoords = input->GetPointData()->GetTCoords();
     if (!tcoords || tcoords->GetNumberOfComponents() < 2 ||
       tcoords->GetNumberOfTuples() != input->GetNumberOfPoints())

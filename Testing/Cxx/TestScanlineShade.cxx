@@ -94,6 +94,18 @@ int CountMask(vtkImageData* image)
   return covered;
 }
 
+// A small height image: a ramp in x.
+vtkSmartPointer<vtkImageData> Heights()
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(8, 8, 1);
+  image->AllocateScalars(VTK_FLOAT, 1);
+  for (int j = 0; j < 8; ++j)
+    for (int i = 0; i < 8; ++i)
+      image->SetScalarComponentFromFloat(i, j, 0, 0, 0.1f * i);
+  return image;
+}
+
 // Runs shade on input and expects an error and an empty output.
 void ExpectRejected(vtkDataObject* input, const char* what, int width = 32, int height = 32)
 {
@@ -276,17 +288,25 @@ int main()
     CHECK(counter.Errors == 1 && shade->GetOutput()->GetNumberOfPoints() == 0);
   }
 
-  // Empty polydata is not an error: an image of background only.
+  // Empty polydata is not an error: an image of background only, with a bump map too (an empty
+  // piece has no texture coordinates), in every mode.
+  for (bool bump : { false, true })
   {
-    vtkNew<vtkPolyData> empty;
-    vtkNew<vtkScanlineShade> shade;
-    Configure(shade);
-    ErrorCounter counter(shade);
-    shade->SetInputData(empty);
-    shade->Update();
-    CHECK(counter.Errors == 0);
-    CHECK(shade->GetOutput()->GetNumberOfPoints() == 96 * 64);
-    CHECK(CountMask(shade->GetOutput()) == 0);
+    for (int mode : { VTK_FLAT, VTK_GOURAUD, VTK_PHONG })
+    {
+      vtkNew<vtkPolyData> empty;
+      vtkNew<vtkScanlineShade> shade;
+      Configure(shade);
+      shade->SetShadingMode(mode);
+      if (bump)
+        shade->SetBumpMapData(Heights());
+      ErrorCounter counter(shade);
+      shade->SetInputData(empty);
+      shade->Update();
+      CHECK(counter.Errors == 0);
+      CHECK(shade->GetOutput()->GetNumberOfPoints() == 96 * 64);
+      CHECK(CountMask(shade->GetOutput()) == 0);
+    }
   }
 
   // The bump map is read whole whatever piece of the surface is asked for: the piece renders as
