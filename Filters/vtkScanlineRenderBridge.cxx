@@ -525,19 +525,39 @@ private:
   vtkNew<vtkBumpNormals> Bump;
 };
 
+// A composite's own MTime does not move when a leaf (or its points, cells or arrays) is
+// modified: the latest of its leaves' too, as VTK's composite mappers key their caches.
+vtkMTimeType InputTime(vtkDataObject* input)
+{
+  vtkMTimeType time = input ? input->GetMTime() : 0;
+  if (auto* composite = vtkCompositeDataSet::SafeDownCast(input))
+  {
+    auto it = vtkSmartPointer<vtkCompositeDataIterator>::Take(composite->NewIterator());
+    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    {
+      if (vtkDataObject* leaf = it->GetCurrentDataObject())
+      {
+        time = std::max(time, leaf->GetMTime());
+      }
+    }
+  }
+  return time;
+}
+
 } // namespace
 
 bool RenderBridge::UpdateMesh(vtkDataObject* input, const MeshRequest& request, std::string& error)
 {
-  if (this->MeshValid && input == this->MeshInput && input &&
-    input->GetMTime() == this->MeshInputTime && request == this->MeshRequested)
+  const vtkMTimeType inputTime = InputTime(input);
+  if (this->MeshValid && input == this->MeshInput && input && inputTime == this->MeshInputTime &&
+    request == this->MeshRequested)
   {
     return true;
   }
   this->Mesh.Clear();
   this->MeshValid = false;
   this->MeshInput = input;
-  this->MeshInputTime = input ? input->GetMTime() : 0;
+  this->MeshInputTime = inputTime;
   this->MeshRequested = request;
   PolyDataExtractor extractor(request, this->Mesh, error);
   bool ok = true;

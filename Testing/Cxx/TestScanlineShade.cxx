@@ -347,5 +347,39 @@ int main()
     CHECK(SameArrays(shade->GetOutput(), reference->GetOutput()));
   }
 
+  // A composite's leaf modified in place (its points, not the composite) is rendered anew.
+  {
+    vtkSmartPointer<vtkPolyData> leaf = Sphere(0.0);
+    vtkNew<vtkMultiBlockDataSet> blocks;
+    blocks->SetBlock(0, leaf);
+    vtkNew<vtkCamera> camera;
+    camera->SetPosition(0.0, 0.0, 6.0);
+    camera->SetClippingRange(1.0, 20.0);
+    vtkNew<vtkScanlineShade> shade;
+    Configure(shade);
+    shade->SetCamera(camera);
+    shade->SetInputData(blocks);
+    shade->Update();
+    const int before = CountMask(shade->GetOutput());
+    vtkPoints* points = leaf->GetPoints();
+    for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      points->GetPoint(i, p);
+      points->SetPoint(i, 2.0 * p[0], 2.0 * p[1], 2.0 * p[2]);
+    }
+    points->Modified();
+    shade->SetAmbient(0.2);
+    shade->Update();
+    vtkNew<vtkScanlineShade> fresh;
+    Configure(fresh);
+    fresh->SetAmbient(0.2);
+    fresh->SetCamera(camera);
+    fresh->SetInputData(blocks);
+    fresh->Update();
+    CHECK(before > 0 && CountMask(fresh->GetOutput()) > 3 * before);
+    CHECK(SameArrays(shade->GetOutput(), fresh->GetOutput()));
+  }
+
   return coretest::Finish();
 }
