@@ -559,6 +559,14 @@ bool RenderBridge::UpdateMesh(vtkDataObject* input, const MeshRequest& request, 
   this->MeshInput = input;
   this->MeshInputTime = inputTime;
   this->MeshRequested = request;
+  // Checked whatever the mode and input, so that every path agrees; the renderer and
+  // vtkBumpNormals take the scale as a float.
+  const bool bump = request.BumpImage || !request.BumpArray.empty();
+  if (bump && !(std::abs(request.BumpScale) <= std::numeric_limits<float>::max()))
+  {
+    error = "BumpScale is not finite (or beyond float range)";
+    return false;
+  }
   PolyDataExtractor extractor(request, this->Mesh, error);
   bool ok = true;
   if (auto* polyData = vtkPolyData::SafeDownCast(input))

@@ -24,10 +24,12 @@
 
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <iostream>
 #include <limits>
 #include <string>
 #include <thread>
+#include <utility>
 
 namespace
 {
@@ -94,6 +96,15 @@ int CountMask(vtkImageData* image)
   return covered;
 }
 
+vtkSmartPointer<vtkPolyData> TexturedSphere()
+{
+  vtkNew<vtkTexturedSphereSource> sphere;
+  sphere->SetThetaResolution(24);
+  sphere->SetPhiResolution(24);
+  sphere->Update();
+  return sphere->GetOutput();
+}
+
 // A small height image: a ramp in x.
 vtkSmartPointer<vtkImageData> Heights()
 {
@@ -107,11 +118,14 @@ vtkSmartPointer<vtkImageData> Heights()
 }
 
 // Runs shade on input and expects an error and an empty output.
-void ExpectRejected(vtkDataObject* input, const char* what, int width = 32, int height = 32)
+void ExpectRejected(vtkDataObject* input, const char* what, int width = 32, int height = 32,
+  const std::function<void(vtkScanlineShade*)>& configure = nullptr)
 {
   vtkNew<vtkScanlineShade> shade;
   Configure(shade);
   shade->SetImageSize(width, height);
+  if (configure)
+    configure(shade);
   ErrorCounter counter(shade);
   shade->SetInputData(input);
   shade->Update();
@@ -379,6 +393,42 @@ int main()
     fresh->Update();
     CHECK(before > 0 && CountMask(fresh->GetOutput()) > 3 * before);
     CHECK(SameArrays(shade->GetOutput(), fresh->GetOutput()));
+  }
+
+  // A non-finite BumpScale is rejected in every mode, with a height image or a height array.
+  {
+    vtkSmartPointer<vtkPolyData> textured = TexturedSphere();
+    vtkNew<vtkFloatArray> h;
+    h->SetName("h");
+    h->SetNumberOfTuples(textured->GetNumberOfPoints());
+    h->Fill(0.5);
+    textured->GetPointData()->AddArray(h);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double inf = std::numeric_limits<double>::infinity();
+    const std::pair<double, const char*> scales[] = { { nan, "NaN" }, { inf, "inf" },
+      { 1e39, "1e39 (inf as a float)" } };
+    for (int mode : { VTK_FLAT, VTK_GOURAUD, VTK_PHONG })
+    {
+      for (const auto& [scale, name] : scales)
+      {
+        const std::string what =
+          std::string("BumpScale ") + name + " in mode " + std::to_string(mode);
+        ExpectRejected(textured, (what + " (image)").c_str(), 32, 32,
+          [&](vtkScanlineShade* s)
+          {
+            s->SetShadingMode(mode);
+            s->SetBumpMapData(Heights());
+            s->SetBumpScale(scale);
+          });
+        ExpectRejected(textured, (what + " (array)").c_str(), 32, 32,
+          [&](vtkScanlineShade* s)
+          {
+            s->SetShadingMode(mode);
+            s->SetBumpArrayName("h");
+            s->SetBumpScale(scale);
+          });
+      }
+    }
   }
 
   return coretest::Finish();

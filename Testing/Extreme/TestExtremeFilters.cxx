@@ -32,6 +32,7 @@
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 #include <vtkSphereSource.h>
+#include <vtkTexturedSphereSource.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkUnstructuredGrid.h>
 
@@ -495,6 +496,34 @@ void MapperBadInput()
     const bool rejected = errors >= 1 && (!image || image->GetNumberOfPoints() == 0);
     Figure("MapperBadInput.nan_specular_power.rejected", rejected);
     CHECK(rejected || (image && ImageFinite(image)));
+  }
+  // A non-finite BumpScale with a bump map: rejected in every mode, as vtkScanlineShade does
+  // (flat and Phong shading once took it silently as 0).
+  for (int mode : { VTK_FLAT, VTK_GOURAUD, VTK_PHONG })
+  {
+    vtkNew<vtkTexturedSphereSource> sphere;
+    sphere->Update();
+    vtkNew<vtkImageData> heights;
+    heights->SetDimensions(8, 8, 1);
+    heights->AllocateScalars(VTK_FLOAT, 1);
+    for (int i = 0; i < 64; ++i)
+      heights->GetPointData()->GetScalars()->SetComponent(i, 0, 0.1 * (i % 8));
+    vtkNew<vtkScanlinePolyDataMapper> mapper;
+    mapper->SetImageSize(40, 30);
+    mapper->SetInputData(sphere->GetOutput());
+    mapper->SetBumpMap(heights);
+    mapper->SetBumpScale(kNaN);
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetInterpolation(mode);
+    vtkNew<vtkRenderer> renderer;
+    renderer->AddActor(actor);
+    renderer->ResetCamera(-1, 1, -1, 1, -1, 1);
+    ErrorCounter counter(mapper);
+    vtkImageData* image = mapper->RenderImage(renderer, actor);
+    const bool rejected = counter.Errors >= 1 && (!image || image->GetNumberOfPoints() == 0);
+    Figure("MapperBadInput.nan_bump_scale_mode_" + std::to_string(mode) + ".rejected", rejected);
+    CHECK(rejected);
   }
   {
     vtkNew<vtkScanlinePolyDataMapper> mapper;
