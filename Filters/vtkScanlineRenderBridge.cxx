@@ -219,6 +219,14 @@ public:
 
   bool Append(vtkPolyData* input)
   {
+    // Validate before any filter reads the input: vtkBumpNormals trusts point ids and array
+    // sizes. Without filters, this extraction is also the leaf.
+    TriangleMesh leaf;
+    if (!this->ExtractPoints(input, leaf) || !this->ExtractTriangles(input, leaf) ||
+      !this->CheckBumpArrays(input))
+    {
+      return false;
+    }
     // Averaged normals (asked for, or missing from the input) come with their own points: a
     // point is split once per surface meeting at it. Extraction then reads that output.
     vtkSmartPointer<vtkPolyData> source = input;
@@ -232,9 +240,7 @@ public:
         return false;
       }
     }
-    const bool perVertexBump =
-      !this->Request.BumpArray.empty() || (this->Request.BumpImage && !this->Request.BumpPerPixel);
-    if (this->Request.NeedsNormals && perVertexBump && source->GetNumberOfPoints() > 0)
+    if (this->Request.NeedsNormals && this->PerVertexBump() && source->GetNumberOfPoints() > 0)
     {
       source = this->BumpNormals(source);
       if (!source)
@@ -242,10 +248,13 @@ public:
         return false;
       }
     }
-    TriangleMesh leaf;
-    if (!this->ExtractPoints(source, leaf) || !this->ExtractTriangles(source, leaf))
+    if (source != input)
     {
-      return false;
+      leaf = TriangleMesh();
+      if (!this->ExtractPoints(source, leaf) || !this->ExtractTriangles(source, leaf))
+      {
+        return false;
+      }
     }
     if (this->Request.BumpImage && this->Request.BumpPerPixel &&
       !this->ExtractTexCoords(source, leaf))
@@ -275,6 +284,37 @@ public:
   }
 
 private:
+  bool PerVertexBump() const
+  {
+    return !this->Request.BumpArray.empty() ||
+      (this->Request.BumpImage && !this->Request.BumpPerPixel);
+  }
+
+  // What vtkBumpNormals reads per point and does not check the size of: the height array, or
+  // the texture coordinates the height image is looked up with.
+  bool CheckBumpArrays(vtkPolyData* input)
+  {
+    if (!this->Request.NeedsNormals || !this->PerVertexBump())
+    {
+      return true;
+    }
+    vtkPointData* pointData = input->GetPointData();
+    const bool byArray = !this->Request.BumpArray.empty();
+    vtkDataArray* array =
+      byArray ? pointData->GetArray(this->Request.BumpArray.c_str()) : pointData->GetTCoords();
+    if (array && array->GetNumberOfTuples() != input->GetNumberOfPoints())
+    {
+      std::ostringstream message;
+      message << (byArray ? "the height array \"" + this->Request.BumpArray + "\""
+                          : std::string("the texture coordinates array"))
+              << " has " << array->GetNumberOfTuples() << " tuples; expected "
+              << input->GetNumberOfPoints() << ", one per point";
+      this->Error = message.str();
+      return false;
+    }
+    return true; // a missing array is vtkBumpNormals' to report
+  }
+
   vtkSmartPointer<vtkPolyData> AverageNormals(vtkPolyData* input)
   {
     this->Normals->SetFeatureAngle(this->Request.FeatureAngle);

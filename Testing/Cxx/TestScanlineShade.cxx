@@ -431,5 +431,51 @@ int main()
     }
   }
 
+  // Bad input vtkBumpNormals would read is rejected before it runs: a cell referencing a missing
+  // point, texture coordinates or a height array shorter than the points. The input's own
+  // normals skip vtkBoundaryAwareNormals (which checks all that itself).
+  {
+    vtkNew<vtkPolyData> square;
+    vtkNew<vtkPoints> points;
+    for (int i = 0; i < 5; ++i)
+      points->InsertNextPoint(i % 2, i / 2, 0.0);
+    square->SetPoints(points);
+    vtkNew<vtkCellArray> cells;
+    const vtkIdType good[3] = { 0, 1, 2 }, bad[3] = { 0, 1, 100000000 };
+    cells->InsertNextCell(3, good);
+    cells->InsertNextCell(3, bad);
+    square->SetPolys(cells);
+    vtkNew<vtkFloatArray> normals;
+    normals->SetNumberOfComponents(3);
+    normals->SetNumberOfTuples(5);
+    for (vtkIdType i = 0; i < 5; ++i)
+      normals->SetTuple3(i, 0.0, 0.0, 1.0);
+    square->GetPointData()->SetNormals(normals);
+    vtkNew<vtkFloatArray> squareHeights;
+    squareHeights->SetName("h");
+    for (int i = 0; i < 5; ++i)
+      squareHeights->InsertNextValue(0.3f * i);
+    square->GetPointData()->AddArray(squareHeights);
+    ExpectRejected(square, "a bad cell id with a bump array", 32, 32,
+      [](vtkScanlineShade* s) { s->SetBumpArrayName("h"); });
+
+    vtkSmartPointer<vtkPolyData> shortTCoords = TexturedSphere();
+    shortTCoords->GetPointData()->GetTCoords()->SetNumberOfTuples(3);
+    ExpectRejected(shortTCoords, "short texture coordinates, per-vertex bumps", 32, 32,
+      [](vtkScanlineShade* s)
+      {
+        s->SetBumpMapData(Heights());
+        s->SetBumpPerPixel(false);
+      });
+    vtkSmartPointer<vtkPolyData> shortArray = TexturedSphere();
+    vtkNew<vtkFloatArray> shortH;
+    shortH->SetName("h");
+    shortH->SetNumberOfTuples(3);
+    shortH->Fill(0.5);
+    shortArray->GetPointData()->AddArray(shortH);
+    ExpectRejected(shortArray, "a short height array", 32, 32,
+      [](vtkScanlineShade* s) { s->SetBumpArrayName("h"); });
+  }
+
   return coretest::Finish();
 }
