@@ -128,9 +128,11 @@ class RenderBridge
 public:
   /// Extracts triangles (polygons triangulated, strips expanded, lines and vertices ignored)
   /// and normals from a vtkPolyData or every vtkPolyData leaf of a composite dataset. Cached:
-  /// nothing is redone while the input and the request are unchanged. On bad input (non-finite
-  /// coordinates, cells referencing missing points, a normals array of the wrong size) returns
-  /// false with a one-line reason and leaves the mesh empty.
+  /// nothing is redone while the input (every leaf of a composite) and the request are
+  /// unchanged. On bad input (non-finite coordinates, cells referencing missing points, a
+  /// normals or bump array of the wrong size, a bump source with a non-finite BumpScale) returns
+  /// false with a one-line reason and leaves the mesh empty; the input is validated before any
+  /// filter reads it. A leaf without triangles needs no texture coordinates.
   bool UpdateMesh(vtkDataObject* input, const MeshRequest& request, std::string& error);
   const TriangleMesh& GetMesh() const { return this->Mesh; }
   /// The height map for per-pixel bump mapping, or null.

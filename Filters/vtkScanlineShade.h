@@ -18,12 +18,19 @@
  * added, a headlight. With no Camera set, the camera is reset on the input's bounds as
  * vtkRenderer::ResetCamera does (view direction -z, view up +y, 30 degrees).
  *
+ * Pieces: the input is the piece the output is asked for (UpdatePiece, or one rank of an MPI
+ * job), and the automatic camera is reset on the bounds of that piece alone. Each piece is then
+ * framed differently and the pieces' images cannot be composited: set one Camera for all of
+ * them, or use the ParaView plugin's vtkPScanlineShade, which resets the camera on the bounds of
+ * all ranks and composites their images. The bump map (port 1) is always read whole.
+ *
  * Unlike VTK's OpenGL mapper, whose three modes all light every pixel, Gouraud here is the
  * lecture's Gouraud: intensities computed once per vertex and interpolated.
  *
- * Bad input (non-finite coordinates, cells referencing missing points, a normals array of the
- * wrong size, an image size of zero or beyond 16384x16384, negative light intensities) is
- * reported with vtkErrorMacro and gives an empty output image.
+ * Bad input (non-finite coordinates, cells referencing missing points, a normals or bump
+ * array of the wrong size, a non-finite BumpScale with a bump map or array, an image size of
+ * zero or beyond 16384x16384, negative light intensities) is reported with vtkErrorMacro and
+ * gives an empty output image. An input without cells (an empty piece) renders as background.
  *
  * Images are bit-identical for any NumberOfThreads.
  */
@@ -59,7 +66,8 @@ public:
   ///@}
 
   ///@{
-  /// The camera; null (the default) resets a camera on the input's bounds at every update.
+  /// The camera; null (the default) resets a camera on the input's bounds at every update (the
+  /// local piece's bounds when pieces are asked for: see the class description).
   void SetCamera(vtkCamera* camera);
   vtkGetObjectMacro(Camera, vtkCamera);
   ///@}
