@@ -96,14 +96,16 @@ void Configure(vtkScanlineShade* shade)
   shade->SetSpecularPower(30.0);
 }
 
-// No NaN in any array of the image; Intensity finite; Depth finite or +inf.
+// A rendered image (not an empty one) with no NaN: Intensity finite; Depth finite or +inf.
 bool ImageFinite(vtkImageData* image)
 {
+  if (image->GetNumberOfPoints() == 0)
+    return false;
   for (const char* name : { "Intensity", "Depth" })
   {
     vtkDataArray* a = image->GetPointData()->GetArray(name);
     if (!a)
-      return image->GetNumberOfPoints() == 0;
+      return false;
     for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
     {
       const double v = a->GetTuple1(i);
@@ -388,7 +390,7 @@ void ShadeBadParameters()
     const bool finite = ImageFinite(out);
     Figure(std::string("ShadeBadParameters.") + what + ".rejected", rejected);
     Figure(std::string("ShadeBadParameters.") + what + ".image_finite", finite);
-    CHECK(rejected || finite);
+    CHECK(rejected || (counter.Errors == 0 && finite));
   }
   // Cameras: NaN position, position = focal point, view up along the view direction, a zero
   // view angle. No NaN may reach the image.
@@ -418,7 +420,7 @@ void ShadeBadParameters()
     Figure(std::string("ShadeBadParameters.") + what + ".rejected", rejected);
     Figure(std::string("ShadeBadParameters.") + what + ".image_finite", finite);
     Figure(std::string("ShadeBadParameters.") + what + ".covered", double(Covered(out)));
-    CHECK(rejected || finite);
+    CHECK(rejected || (counter.Errors == 0 && finite));
   }
 }
 
@@ -480,7 +482,7 @@ void MapperBadInput()
       Sphere(), [](vtkActor* a, vtkRenderer*) { a->SetPosition(kNaN, 0, 0); }, errors);
     const bool rejected = errors >= 1 && (!image || image->GetNumberOfPoints() == 0);
     Figure("MapperBadInput.nan_actor_position.rejected", rejected);
-    CHECK(rejected || (image && ImageFinite(image)));
+    CHECK(rejected || (errors == 0 && image && ImageFinite(image)));
   }
   {
     // A property with a NaN specular power (vtkProperty's clamp lets NaN through).
@@ -495,7 +497,7 @@ void MapperBadInput()
       errors);
     const bool rejected = errors >= 1 && (!image || image->GetNumberOfPoints() == 0);
     Figure("MapperBadInput.nan_specular_power.rejected", rejected);
-    CHECK(rejected || (image && ImageFinite(image)));
+    CHECK(rejected || (errors == 0 && image && ImageFinite(image)));
   }
   // A non-finite BumpScale with a bump map: rejected in every mode, as vtkScanlineShade does
   // (flat and Phong shading once took it silently as 0).
