@@ -65,8 +65,10 @@ void vtkPScanlineShade::AddLightSource(double x, double y, double z, double inte
 }
 
 int vtkPScanlineShade::RequestUpdateExtent(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  // The serial filter's request for the bump map: all of it, piece 0 of 1, on every rank.
+  this->Superclass::RequestUpdateExtent(request, inputVector, outputVector);
   // One piece per rank, whatever extent of the image was asked for: every rank renders the
   // whole image of its own piece.
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
