@@ -25,6 +25,8 @@
 #include <limits>
 #include <memory>
 #include <numeric>
+#include <sstream>
+#include <string>
 #include <vector>
 
 vtkStandardNewMacro(vtkBoundaryAwareNormals);
@@ -312,39 +314,29 @@ vtkDataArray* vtkBoundaryAwareNormals::FindRegionArray(vtkPolyData* input)
 }
 
 //------------------------------------------------------------------------------
-// Bad input must give an error and an empty output, never a crash: OpenMesh and the index
-// arithmetic below trust the point ids, and NaN coordinates would poison every normal they touch.
-bool vtkBoundaryAwareNormals::ValidateInput(vtkPolyData* input)
+// Bad input must give an error and an empty output, never a crash: the index arithmetic of this
+// filter and of vtkBumpNormals trusts the point ids and the array lengths, and NaN coordinates
+// would poison every normal they touch.
+bool vtkBoundaryAwareNormals::ValidatePolyData(vtkPolyData* input, std::string& error)
 {
+  std::ostringstream message;
   const vtkIdType numPts = input->GetNumberOfPoints();
-  if (numPts >= INT_MAX / 2)
-  {
-    vtkErrorMacro("Too many points (" << numPts << ") for an OpenMesh mesh.");
-    return false;
-  }
-  vtkCellArray* arrays[4] = { input->GetVerts(), input->GetLines(), input->GetPolys(),
-    input->GetStrips() };
-  vtkIdType corners = 0;
-  for (vtkCellArray* ca : arrays)
+  for (vtkCellArray* ca :
+    { input->GetVerts(), input->GetLines(), input->GetPolys(), input->GetStrips() })
   {
     if (!ca || ca->GetNumberOfConnectivityIds() == 0)
     {
       continue;
     }
-    corners += 3 * ca->GetNumberOfConnectivityIds(); // strips: up to 3 corners per id
     double range[2];
     ca->GetConnectivityArray()->GetRange(range, 0);
     if (range[0] < 0 || range[1] >= static_cast<double>(numPts))
     {
-      vtkErrorMacro("Cells reference point ids outside [0, " << numPts << "): range [" << range[0]
-                                                             << ", " << range[1] << "].");
+      message << "Cells reference point ids outside [0, " << numPts << "): range [" << range[0]
+              << ", " << range[1] << "].";
+      error = message.str();
       return false;
     }
-  }
-  if (corners >= INT_MAX / 2)
-  {
-    vtkErrorMacro("Too many cell corners for an OpenMesh mesh.");
-    return false;
   }
   bool finite = true;
   if (numPts > 0)
@@ -358,11 +350,11 @@ bool vtkBoundaryAwareNormals::ValidateInput(vtkPolyData* input)
   }
   if (!finite)
   {
-    vtkErrorMacro("Input points contain NaN or infinite coordinates.");
+    error = "Input points contain NaN or infinite coordinates.";
     return false;
   }
-  // Point and cell arrays are copied (or, for the region labels, read) per point and per cell:
-  // one shorter than the points or cells would be read out of bounds.
+  // Point and cell arrays are copied (or read) per point and per cell: one shorter than the
+  // points or cells would be read out of bounds.
   vtkDataSetAttributes* attributes[2] = { input->GetPointData(), input->GetCellData() };
   const vtkIdType expected[2] = { numPts, input->GetNumberOfCells() };
   const char* what[2] = { "point", "cell" };
@@ -373,13 +365,44 @@ bool vtkBoundaryAwareNormals::ValidateInput(vtkPolyData* input)
       vtkAbstractArray* array = attributes[a]->GetAbstractArray(k);
       if (array && array->GetNumberOfTuples() < expected[a])
       {
-        vtkErrorMacro("The " << what[a] << " data array '"
-                             << (array->GetName() ? array->GetName() : "(unnamed)") << "' has "
-                             << array->GetNumberOfTuples() << " tuples for " << expected[a] << " "
-                             << what[a] << "s.");
+        message << "The " << what[a] << " data array '"
+                << (array->GetName() ? array->GetName() : "(unnamed)") << "' has "
+                << array->GetNumberOfTuples() << " tuples for " << expected[a] << " " << what[a]
+                << "s.";
+        error = message.str();
         return false;
       }
     }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+// ValidatePolyData(), and the sizes an OpenMesh mesh (int handles) can hold.
+bool vtkBoundaryAwareNormals::ValidateInput(vtkPolyData* input)
+{
+  const vtkIdType numPts = input->GetNumberOfPoints();
+  if (numPts >= INT_MAX / 2)
+  {
+    vtkErrorMacro("Too many points (" << numPts << ") for an OpenMesh mesh.");
+    return false;
+  }
+  vtkIdType corners = 0;
+  for (vtkCellArray* ca :
+    { input->GetVerts(), input->GetLines(), input->GetPolys(), input->GetStrips() })
+  {
+    corners += ca ? 3 * ca->GetNumberOfConnectivityIds() : 0; // strips: up to 3 corners per id
+  }
+  if (corners >= INT_MAX / 2)
+  {
+    vtkErrorMacro("Too many cell corners for an OpenMesh mesh.");
+    return false;
+  }
+  std::string error;
+  if (!ValidatePolyData(input, error))
+  {
+    vtkErrorMacro(<< error);
+    return false;
   }
   return true;
 }

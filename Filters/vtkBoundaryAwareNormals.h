@@ -97,6 +97,7 @@
 #include "vtkPolyDataAlgorithm.h"
 
 #include <memory> // For std::unique_ptr
+#include <string> // For ValidatePolyData
 
 class SCANSHADEFILTERS_EXPORT vtkBoundaryAwareNormals : public vtkPolyDataAlgorithm
 {
@@ -201,6 +202,14 @@ public:
    * MTime and Consistency/AutoOrient; only the other parameters changed).
    */
   vtkGetMacro(MeshReused, bool);
+
+  /**
+   * The checks this filter makes before it reads its input (vtkBumpNormals makes them too):
+   * every cell's point ids lie in [0, number of points), the coordinates are finite, and no point
+   * or cell data array has fewer tuples than the points or cells. Returns false with a message
+   * in error for input that fails one of them.
+   */
+  static bool ValidatePolyData(vtkPolyData* input, std::string& error);
 
 protected:
   vtkBoundaryAwareNormals();

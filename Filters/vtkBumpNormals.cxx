@@ -172,6 +172,74 @@ bool vtkBumpNormals::ExtractHeightSamples(
 }
 
 //------------------------------------------------------------------------------
+// The height source and what it needs; fills map in image mode. False after vtkErrorMacro.
+bool vtkBumpNormals::ValidateInput(
+  vtkPolyData* input, vtkImageData* image, scanshade::HeightMap& map)
+{
+  const bool haveName = this->HeightArrayName && this->HeightArrayName[0];
+  const bool imageMode = this->GetNumberOfInputConnections(1) > 0;
+  if (!std::isfinite(this->BumpScale))
+  {
+    vtkErrorMacro("BumpScale is not finite.");
+    return false;
+  }
+  if (!imageMode && !haveName)
+  {
+    vtkErrorMacro("No height: set HeightArrayName or connect a height image "
+                  "(SetHeightImageConnection / SetHeightImageData).");
+    return false;
+  }
+  if (imageMode && haveName)
+  {
+    vtkWarningMacro("Both a height image and HeightArrayName are set; using the height image.");
+  }
+  if (input->GetNumberOfPoints() == 0)
+  {
+    return true; // nothing to bump, and not an error
+  }
+  // The cells, points and arrays are read unchecked below, as vtkBoundaryAwareNormals reads them.
+  std::string error;
+  if (!vtkBoundaryAwareNormals::ValidatePolyData(input, error))
+  {
+    vtkErrorMacro(<< error);
+    return false;
+  }
+  if (imageMode)
+  {
+    if (!ExtractHeightSamples(image, map.Width, map.Height, map.Samples, error))
+    {
+      vtkErrorMacro("Bad height image: " << error << ".");
+      return false;
+    }
+    map.Wrap = this->Wrap == CLAMP ? scanshade::WrapMode::Clamp : scanshade::WrapMode::Repeat;
+    vtkDataArray* tcoords = input->GetPointData()->GetTCoords();
+    if (!tcoords || tcoords->GetNumberOfComponents() < 2)
+    {
+      vtkErrorMacro("A height image needs texture coordinates (point data TCoords with at least "
+                    "two components); the input has none.");
+      return false;
+    }
+  }
+  else
+  {
+    vtkDataArray* heights = input->GetPointData()->GetArray(this->HeightArrayName);
+    if (!heights)
+    {
+      vtkErrorMacro("The input has no point array named \"" << this->HeightArrayName << "\".");
+      return false;
+    }
+    if (heights->GetNumberOfComponents() != 1)
+    {
+      vtkErrorMacro("The height array \"" << this->HeightArrayName << "\" has "
+                                          << heights->GetNumberOfComponents()
+                                          << " components; it needs one.");
+      return false;
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
 int vtkBumpNormals::RequestData(vtkInformation* vtkNotUsed(request),
   vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -181,67 +249,12 @@ int vtkBumpNormals::RequestData(vtkInformation* vtkNotUsed(request),
     this->GetNumberOfInputConnections(1) > 0 ? vtkImageData::GetData(inputVector[1]) : nullptr;
   this->NormalsComputed = false;
   output->Initialize();
-  if (!input)
-  {
-    return 1;
-  }
-
-  // The height source and what it needs.
-  const bool haveName = this->HeightArrayName && this->HeightArrayName[0];
-  const bool imageMode = this->GetNumberOfInputConnections(1) > 0;
-  if (!std::isfinite(this->BumpScale))
-  {
-    vtkErrorMacro("BumpScale is not finite.");
-    return 1;
-  }
-  if (!imageMode && !haveName)
-  {
-    vtkErrorMacro("No height: set HeightArrayName or connect a height image "
-                  "(SetHeightImageConnection / SetHeightImageData).");
-    return 1;
-  }
-  if (imageMode && haveName)
-  {
-    vtkWarningMacro("Both a height image and HeightArrayName are set; using the height image.");
-  }
-  if (input->GetNumberOfPoints() == 0)
-  {
-    return 1;
-  }
   scanshade::HeightMap map;
-  if (imageMode)
+  if (!input || !this->ValidateInput(input, image, map) || input->GetNumberOfPoints() == 0)
   {
-    std::string error;
-    if (!ExtractHeightSamples(image, map.Width, map.Height, map.Samples, error))
-    {
-      vtkErrorMacro("Bad height image: " << error << ".");
-      return 1;
-    }
-    map.Wrap = this->Wrap == CLAMP ? scanshade::WrapMode::Clamp : scanshade::WrapMode::Repeat;
-    vtkDataArray* tcoords = input->GetPointData()->GetTCoords();
-    if (!tcoords || tcoords->GetNumberOfComponents() < 2)
-    {
-      vtkErrorMacro("A height image needs texture coordinates (point data TCoords with at least "
-                    "two components); the input has none.");
-      return 1;
-    }
+    return 1;
   }
-  else
-  {
-    vtkDataArray* heights = input->GetPointData()->GetArray(this->HeightArrayName);
-    if (!heights)
-    {
-      vtkErrorMacro("The input has no point array named \"" << this->HeightArrayName << "\".");
-      return 1;
-    }
-    if (heights->GetNumberOfComponents() != 1)
-    {
-      vtkErrorMacro("The height array \"" << this->HeightArrayName << "\" has "
-                                          << heights->GetNumberOfComponents()
-                                          << " components; it needs one.");
-      return 1;
-    }
-  }
+  const bool imageMode = this->GetNumberOfInputConnections(1) > 0;
 
   // The surface with normals: the input's, or computed.
   vtkSmartPointer<vtkPolyData> surface = input;

@@ -47,9 +47,11 @@
  * (vtkErrorMacro, empty output): neither a height image nor a height array name; an array name
  * the input does not have, or an array with other than one component; a height image that is
  * not 2D, is empty or has no point scalars; no texture coordinates in image mode; a non-finite
- * BumpScale; normals with the wrong number of tuples or components. An input without points
- * gives an empty output and no error. With both a height image and an array name, the image is
- * used and a warning says so.
+ * BumpScale; normals with the wrong number of tuples or components; what
+ * vtkBoundaryAwareNormals::ValidatePolyData() rejects (cells referencing missing points, NaN or
+ * infinite coordinates, a point or cell array shorter than the points or cells), whether or not
+ * the normals are computed. An input without points gives an empty output and no error. With
+ * both a height image and an array name, the image is used and a warning says so.
  *
  * @sa vtkBoundaryAwareNormals vtkPolyDataNormals
  */
@@ -65,6 +67,10 @@
 
 class vtkBoundaryAwareNormals;
 class vtkImageData;
+namespace scanshade
+{
+struct HeightMap;
+}
 
 class SCANSHADEFILTERS_EXPORT vtkBumpNormals : public vtkPolyDataAlgorithm
 {
@@ -151,6 +157,8 @@ protected:
 private:
   vtkBumpNormals(const vtkBumpNormals&) = delete;
   void operator=(const vtkBumpNormals&) = delete;
+
+  bool ValidateInput(vtkPolyData* input, vtkImageData* image, scanshade::HeightMap& map);
 
   vtkBoundaryAwareNormals* NormalsFilter = nullptr;
 };

@@ -5,6 +5,7 @@
 #include "vtkBumpNormals.h"
 
 #include "vtkCallbackCommand.h"
+#include "vtkCellArray.h"
 #include "vtkCommand.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
@@ -513,6 +514,41 @@ int BadInput()
       {
         f->SetHeightArrayName("h");
         pd->GetPointData()->GetNormals()->SetNumberOfTuples(3);
+      } },
+    // The input has normals, so nothing but vtkBumpNormals itself validates these.
+    { "cell id out of range",
+      [](vtkBumpNormals* f, vtkPolyData* pd)
+      {
+        f->SetHeightArrayName("h");
+        const vtkIdType tri[3] = { 0, 1, 100000000 };
+        pd->GetPolys()->InsertNextCell(3, tri);
+      } },
+    { "negative id in a strip",
+      [](vtkBumpNormals* f, vtkPolyData* pd)
+      {
+        f->SetHeightArrayName("h");
+        const vtkIdType strip[4] = { 0, 1, 5, -7 };
+        vtkNew<vtkCellArray> strips;
+        strips->InsertNextCell(4, strip);
+        pd->SetStrips(strips);
+      } },
+    { "short height array",
+      [](vtkBumpNormals* f, vtkPolyData* pd)
+      {
+        f->SetHeightArrayName("h");
+        pd->GetPointData()->GetArray("h")->SetNumberOfTuples(1);
+      } },
+    { "short texture coordinates",
+      [](vtkBumpNormals* f, vtkPolyData* pd)
+      {
+        f->SetHeightImageData(SineImage(8, 8));
+        pd->GetPointData()->GetTCoords()->SetNumberOfTuples(1);
+      } },
+    { "NaN point",
+      [](vtkBumpNormals* f, vtkPolyData* pd)
+      {
+        f->SetHeightArrayName("h");
+        pd->GetPoints()->SetPoint(7, std::nan(""), 0.5, 0.0);
       } },
   };
   for (const Case& c : cases)
