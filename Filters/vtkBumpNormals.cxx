@@ -17,6 +17,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <glm/geometric.hpp>
 
@@ -118,6 +119,29 @@ int vtkBumpNormals::FillInputPortInformation(int port, vtkInformation* info)
     return 1;
   }
   return 0;
+}
+
+//------------------------------------------------------------------------------
+// The surface keeps the piece asked of the output (the default), but any piece's texture
+// coordinates may sample any texel: the height image is asked for whole (piece 0 of 1, its whole
+// extent), as vtkProbeFilter asks for its source.
+int vtkBumpNormals::RequestUpdateExtent(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  using SDDP = vtkStreamingDemandDrivenPipeline;
+  this->Superclass::RequestUpdateExtent(request, inputVector, outputVector);
+  if (vtkInformation* imageInfo = inputVector[1]->GetInformationObject(0))
+  {
+    imageInfo->Set(SDDP::UPDATE_PIECE_NUMBER(), 0);
+    imageInfo->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), 1);
+    imageInfo->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+    imageInfo->Remove(SDDP::UPDATE_EXTENT());
+    if (imageInfo->Has(SDDP::WHOLE_EXTENT()))
+    {
+      imageInfo->Set(SDDP::UPDATE_EXTENT(), imageInfo->Get(SDDP::WHOLE_EXTENT()), 6);
+    }
+  }
+  return 1;
 }
 
 //------------------------------------------------------------------------------

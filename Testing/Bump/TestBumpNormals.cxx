@@ -16,6 +16,7 @@
 #include "vtkPlaneSource.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkRTAnalyticSource.h"
 #include "vtkSmartPointer.h"
 #include "vtkSphereSource.h"
 #include "vtkTexturedSphereSource.h"
@@ -684,6 +685,38 @@ int Sphere()
   return 0;
 }
 
+// The surface asked for in pieces: the height image still arrives whole (64 x 64, not the rows of
+// one piece), so every piece's normals equal, bit for bit, those of the whole surface.
+int Pieces()
+{
+  vtkNew<vtkRTAnalyticSource> image;
+  image->SetWholeExtent(0, 63, 0, 63, 0, 0);
+  vtkSmartPointer<vtkPolyData> plane = Plane(16, false);
+  vtkNew<vtkBumpNormals> whole;
+  whole->SetInputData(plane);
+  whole->SetHeightImageConnection(image->GetOutputPort());
+  whole->SetBumpScale(0.01);
+  whole->Update();
+  vtkDataArray* reference = whole->GetOutput()->GetPointData()->GetNormals();
+  CHECK(reference && reference->GetNumberOfTuples() == plane->GetNumberOfPoints(), "whole");
+  for (int piece = 0; piece < 2; ++piece)
+  {
+    vtkNew<vtkBumpNormals> bump;
+    bump->SetInputData(plane);
+    bump->SetHeightImageConnection(image->GetOutputPort());
+    bump->SetBumpScale(0.01);
+    bump->UpdatePiece(piece, 2, 0);
+    int dims[3];
+    image->GetOutput()->GetDimensions(dims);
+    std::printf("  piece %d of 2: height image %d x %d x %d\n", piece, dims[0], dims[1], dims[2]);
+    CHECK(dims[0] == 64 && dims[1] == 64 && dims[2] == 1, "piece %d: image %d x %d x %d", piece,
+      dims[0], dims[1], dims[2]);
+    CHECK(SameArrays(bump->GetOutput()->GetPointData()->GetNormals(), reference),
+      "piece %d: normals differ from the whole surface's", piece);
+  }
+  return 0;
+}
+
 int PrintSelf()
 {
   vtkNew<vtkBumpNormals> bump;
@@ -717,6 +750,7 @@ int main(int argc, char* argv[])
     { "BadInput", BadInput },
     { "Degenerate", Degenerate },
     { "Sphere", Sphere },
+    { "Pieces", Pieces },
     { "PrintSelf", PrintSelf },
   };
   auto it = cases.find(which);
