@@ -7,6 +7,7 @@
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkDataArray.h"
+#include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -418,6 +419,8 @@ int vtkBumpNormals::RequestData(vtkInformation* vtkNotUsed(request),
   }
 
   output->ShallowCopy(surface);
+  // The field data is the input's even when the surface is vtkBoundaryAwareNormals' output.
+  output->GetFieldData()->ShallowCopy(input->GetFieldData());
   vtkPointData* outPD = output->GetPointData();
   if (outPD->GetNormals() != result)
   {

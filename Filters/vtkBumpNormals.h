@@ -38,10 +38,10 @@
  * is then the surface this filter perturbs and outputs.
  *
  * Output: the input (shallow copy) with point data "Normals" (float32, the active normals) in
- * place of the input's normals. Perturbed normals are unit length. A vertex whose offset is zero
- * (a flat height, no triangle with a usable frame) keeps its input normal bit for bit. A
- * BumpScale of 0 gives the input normals array unchanged (bit-identical, same type, renamed
- * "Normals" if needed).
+ * place of the input's normals, and the input's field data either way. Perturbed normals are unit
+ * length. A vertex whose offset is zero (a flat height, no triangle with a usable frame) keeps its
+ * input normal bit for bit. A BumpScale of 0 gives the input normals array unchanged
+ * (bit-identical, same type, renamed "Normals" if needed).
  *
  * Robustness: a triangle degenerate in (u, v) or in space contributes nothing (no NaN). Errors
  * (vtkErrorMacro, empty output): neither a height image nor a height array name; an array name

@@ -9,7 +9,7 @@ target_link_libraries(TestBumpNormals PRIVATE
   ScanShade::Filters VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
   VTK::FiltersSources VTK::ImagingCore VTK::IOImage)
 foreach(case IN ITEMS ImageConvergence ArrayConvergence ComputedNormals ConstantHeight ScaleZero
-    Png BadInput Degenerate Sphere Pieces PrintSelf)
+    Png BadInput Degenerate Sphere Pieces FieldData PrintSelf)
   add_test(NAME Bump.${case}
     COMMAND TestBumpNormals ${case} "${CMAKE_CURRENT_BINARY_DIR}")
 endforeach()

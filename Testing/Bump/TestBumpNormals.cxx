@@ -8,8 +8,10 @@
 #include "vtkCellArray.h"
 #include "vtkCommand.h"
 #include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkPNGReader.h"
 #include "vtkPNGWriter.h"
@@ -685,6 +687,32 @@ int Sphere()
   return 0;
 }
 
+// The input's field data reaches the output, whether the normals are the input's or computed.
+int FieldData()
+{
+  for (bool computed : { false, true })
+  {
+    vtkSmartPointer<vtkPolyData> plane = Plane(4, true);
+    if (computed)
+    {
+      plane->GetPointData()->RemoveArray("Normals");
+    }
+    vtkNew<vtkIntArray> meta;
+    meta->SetName("meta");
+    meta->InsertNextValue(42);
+    plane->GetFieldData()->AddArray(meta);
+    vtkNew<vtkBumpNormals> bump;
+    bump->SetInputData(plane);
+    bump->SetHeightArrayName("h");
+    bump->Update();
+    CHECK(bump->GetNormalsComputed() == computed, "NormalsComputed");
+    vtkDataArray* out = bump->GetOutput()->GetFieldData()->GetArray("meta");
+    CHECK(out && out->GetNumberOfTuples() == 1 && out->GetComponent(0, 0) == 42,
+      "field data lost (%s normals)", computed ? "computed" : "input");
+  }
+  return 0;
+}
+
 // The surface asked for in pieces: the height image still arrives whole (64 x 64, not the rows of
 // one piece), so every piece's normals equal, bit for bit, those of the whole surface.
 int Pieces()
@@ -751,6 +779,7 @@ int main(int argc, char* argv[])
     { "Degenerate", Degenerate },
     { "Sphere", Sphere },
     { "Pieces", Pieces },
+    { "FieldData", FieldData },
     { "PrintSelf", PrintSelf },
   };
   auto it = cases.find(which);
