@@ -4,6 +4,7 @@
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
@@ -1303,6 +1304,8 @@ int vtkBoundaryAwareNormals::RequestData(
     std::copy(extraOrigin.begin(), extraOrigin.end(), out + numPts);
     outPD->AddArray(ids);
   }
+
+  output->GetFieldData()->PassData(input->GetFieldData());
 
   // Cells: verts and lines shared with the input, polygons rewritten (reversed where reoriented).
   output->SetVerts(input->GetVerts());

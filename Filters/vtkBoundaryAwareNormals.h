@@ -66,6 +66,7 @@
  *   unchanged otherwise.
  * - optionally (ComputeCellNormals) cell data "Normals" (float32): the unit facet normal of each
  *   polygon (Newell's method), (0,0,0) for vertices, lines and degenerate polygons.
+ * - field data: the input's, passed through.
  *
  * Options:
  * - Consistency (default on): orient the faces of each connected component consistently (as

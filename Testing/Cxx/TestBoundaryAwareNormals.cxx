@@ -8,6 +8,7 @@
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCommand.h"
+#include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkIntArray.h"
@@ -926,6 +927,21 @@ void TestCellTypes()
 }
 
 //------------------------------------------------------------------------------
+// Field data passes through, as vtkPolyDataNormals passes it.
+void TestFieldData()
+{
+  auto in = Cube();
+  vtkNew<vtkIntArray> meta;
+  meta->SetName("meta");
+  meta->InsertNextValue(42);
+  in->GetFieldData()->AddArray(meta);
+  auto out = Run(in);
+  vtkDataArray* a = out->GetFieldData()->GetArray("meta");
+  CHECK(out->GetNumberOfPoints() == 24, "%lld points", (long long)out->GetNumberOfPoints());
+  CHECK(a && a->GetNumberOfTuples() == 1 && a->GetComponent(0, 0) == 42, "field data lost");
+}
+
+//------------------------------------------------------------------------------
 // A lumpy sphere with sharp creases: enough work to be split across threads.
 vtkSmartPointer<vtkPolyData> LumpySphere(int res)
 {
@@ -1125,9 +1141,9 @@ int main(int argc, char* argv[])
   const std::map<std::string, void (*)()> cases = { { "Cube", TestCube },
     { "Cylinder", TestCylinder }, { "Regions", TestRegions }, { "NonManifold", TestNonManifold },
     { "Consistency", TestConsistency }, { "Robustness", TestRobustness },
-    { "CellTypes", TestCellTypes }, { "Determinism", TestDeterminism },
-    { "OpenMeshReference", TestOpenMeshReference }, { "Reuse", TestReuse },
-    { "PrintSelf", TestPrintSelf } };
+    { "CellTypes", TestCellTypes }, { "FieldData", TestFieldData },
+    { "Determinism", TestDeterminism }, { "OpenMeshReference", TestOpenMeshReference },
+    { "Reuse", TestReuse }, { "PrintSelf", TestPrintSelf } };
   std::vector<std::string> run;
   if (argc > 1)
   {
