@@ -1147,10 +1147,11 @@ int vtkBoundaryAwareNormals::RequestData(
     this->Impl->Valid = false;
     return 1;
   }
-  if (input->GetNumberOfPoints() == 0 ||
-    input->GetNumberOfPolys() + input->GetNumberOfStrips() == 0)
+  if (input->GetNumberOfPolys() + input->GetNumberOfStrips() == 0)
   {
+    // No facet, no normal: the input passes unchanged, as vtkPolyDataNormals passes it.
     vtkDebugMacro("No polygons to compute normals for.");
+    output->ShallowCopy(input);
     return 1;
   }
 

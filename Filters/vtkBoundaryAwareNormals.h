@@ -79,8 +79,11 @@
  * Robustness: zero-area and collinear faces contribute nothing (never NaN); a surface at a vertex
  * whose weighted sum is zero falls back to the normal of one of its faces; a polygon with fewer
  * than three points or a repeated point is kept in the output but takes no part in the normals;
- * NaN or infinite coordinates and cells referencing missing points give vtkErrorMacro and an empty
- * output; an input without points or polygons gives an empty output and no error.
+ * NaN or infinite coordinates, cells referencing missing points and point or cell arrays shorter
+ * than the points or cells give vtkErrorMacro and an empty output (see ValidatePolyData()). An
+ * input without polygons or triangle strips (only points, vertices or lines) has no facet to take
+ * a normal from: it passes unchanged, all its arrays included, as vtkPolyDataNormals passes it
+ * (no "Normals", OriginalPointIds or cell normals are added).
  *
  * Speed (BenchNormals, 2 cores, STDThread backend, feature angle 30, 1M triangles, medians of 7):
  * a sphere takes 244-282 ms with the mesh built and 48 ms with the mesh reused, against 860 ms for

@@ -300,6 +300,12 @@ int vtkBumpNormals::RequestData(vtkInformation* vtkNotUsed(request),
   }
   vtkPointData* pd = surface->GetPointData();
   vtkDataArray* normals = pd->GetNormals();
+  if (!normals)
+  {
+    // No polygons or strips (vtkBoundaryAwareNormals passed them through): nothing to bump.
+    output->ShallowCopy(input);
+    return 1;
+  }
   const vtkIdType numPoints = surface->GetNumberOfPoints();
   if (normals->GetNumberOfComponents() != 3 || normals->GetNumberOfTuples() != numPoints)
   {

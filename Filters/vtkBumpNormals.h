@@ -35,7 +35,9 @@
  * Input normals (point data, the active normals) are required; when the input has none they are
  * computed with vtkBoundaryAwareNormals (its defaults: angle weighting, feature angle 30,
  * splitting), whose output - with points duplicated along sharp edges, all point data copied -
- * is then the surface this filter perturbs and outputs.
+ * is then the surface this filter perturbs and outputs. An input with neither normals nor
+ * polygons or strips to compute them from (only points, vertices or lines) has nothing to bump
+ * and passes unchanged.
  *
  * Output: the input (shallow copy) with point data "Normals" (float32, the active normals) in
  * place of the input's normals, and the input's field data either way. Perturbed normals are unit

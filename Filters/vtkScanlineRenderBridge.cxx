@@ -551,7 +551,8 @@ private:
       leaf = std::move(faceted);
       return true;
     }
-    // Reached only for an input without points: nothing to average.
+    // Reached only for an input without points or without polygons and strips (which
+    // vtkBoundaryAwareNormals passes through without normals): nothing to average.
     leaf.Normals = AveragedVertexNormals(leaf);
     return true;
   }

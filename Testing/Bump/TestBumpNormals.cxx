@@ -274,7 +274,7 @@ int ArrayConvergence()
 }
 
 // Without input normals, they are computed by vtkBoundaryAwareNormals: on the plane the same
-// normals, hence bit-identical bumped normals.
+// normals, hence bit-identical bumped normals. Without polygons either, the input passes.
 int ComputedNormals()
 {
   for (bool image : { false, true })
@@ -307,6 +307,30 @@ int ComputedNormals()
       "computed normals give the same result (%s)", image ? "image" : "array");
     CHECK(
       b->GetOutput()->GetPointData()->GetNormals()->GetDataType() == VTK_FLOAT, "float32 output");
+  }
+  // No normals and no polygons to compute them from (points and a polyline): nothing to bump,
+  // the input passes unchanged, without an error.
+  {
+    vtkSmartPointer<vtkPolyData> line = Plane(4, true);
+    line->GetPointData()->RemoveArray("Normals");
+    line->SetPolys(vtkNew<vtkCellArray>());
+    vtkNew<vtkCellArray> lines;
+    const vtkIdType ids[3] = { 0, 1, 2 };
+    lines->InsertNextCell(3, ids);
+    line->SetLines(lines);
+    vtkNew<vtkBumpNormals> bump;
+    ErrorCounter errors(bump);
+    bump->SetInputData(line);
+    bump->SetHeightArrayName("h");
+    bump->Update();
+    vtkPolyData* out = bump->GetOutput();
+    CHECK(errors.Errors == 0, "no polygons: %d errors", errors.Errors);
+    CHECK(out->GetNumberOfPoints() == line->GetNumberOfPoints() && out->GetNumberOfLines() == 1,
+      "no polygons: %lld points, %lld lines", static_cast<long long>(out->GetNumberOfPoints()),
+      static_cast<long long>(out->GetNumberOfLines()));
+    CHECK(out->GetPointData()->GetArray("h") == line->GetPointData()->GetArray("h") &&
+        !out->GetPointData()->GetNormals(),
+      "no polygons: point data changed");
   }
   return 0;
 }

@@ -744,16 +744,12 @@ void TestRobustness()
     CHECK(errors == 1, "bad coordinate %g: %d errors", bad, errors);
     CHECK(out->GetNumberOfPoints() == 0 && out->GetNumberOfCells() == 0, "output not empty");
   }
-  // Empty input, and points without polygons: empty output, no error.
+  // Empty input: empty output, no error (input without polygons: TestNoPolygons).
   {
     vtkNew<vtkPolyData> empty;
     int errors = 0;
     auto out = Run(empty, nullptr, &errors);
     CHECK(errors == 0 && out->GetNumberOfPoints() == 0, "empty input: %d errors", errors);
-    auto pointsOnly = Cube();
-    pointsOnly->SetPolys(vtkNew<vtkCellArray>());
-    out = Run(pointsOnly, nullptr, &errors);
-    CHECK(errors == 0 && out->GetNumberOfPoints() == 0, "no polygons: %d errors", errors);
   }
   // Point ids outside the point list (too large, negative): an error and an empty output.
   for (vtkIdType badId : { vtkIdType(8), vtkIdType(1000000), vtkIdType(-1) })
@@ -939,6 +935,62 @@ void TestFieldData()
   vtkDataArray* a = out->GetFieldData()->GetArray("meta");
   CHECK(out->GetNumberOfPoints() == 24, "%lld points", (long long)out->GetNumberOfPoints());
   CHECK(a && a->GetNumberOfTuples() == 1 && a->GetComponent(0, 0) == 42, "field data lost");
+}
+
+//------------------------------------------------------------------------------
+// Without polygons or strips there is no normal to compute: the input passes unchanged, as
+// vtkPolyDataNormals passes it (points, vertices, lines, every array), without an error.
+void TestNoPolygons()
+{
+  for (bool withCells : { false, true })
+  {
+    auto in = Cube();
+    in->SetPolys(vtkNew<vtkCellArray>());
+    if (withCells)
+    {
+      vtkNew<vtkCellArray> verts, lines;
+      const vtkIdType v[1] = { 7 }, l[3] = { 0, 1, 2 };
+      verts->InsertNextCell(1, v);
+      lines->InsertNextCell(3, l);
+      in->SetVerts(verts);
+      in->SetLines(lines);
+      vtkNew<vtkIntArray> tag;
+      tag->SetName("Tag");
+      tag->InsertNextValue(10);
+      tag->InsertNextValue(20);
+      in->GetCellData()->AddArray(tag);
+    }
+    vtkNew<vtkFloatArray> temp;
+    temp->SetName("Temperature");
+    for (vtkIdType i = 0; i < 8; ++i)
+    {
+      temp->InsertNextValue(float(100 + i));
+    }
+    in->GetPointData()->AddArray(temp);
+    vtkNew<vtkIntArray> meta;
+    meta->SetName("meta");
+    meta->InsertNextValue(42);
+    in->GetFieldData()->AddArray(meta);
+    int errors = 0;
+    auto out = Run(in, nullptr, &errors);
+    const char* what = withCells ? "verts and lines" : "points only";
+    CHECK(errors == 0, "%s: %d errors", what, errors);
+    CHECK(
+      out->GetNumberOfPoints() == 8, "%s: %lld points", what, (long long)out->GetNumberOfPoints());
+    CHECK(out->GetNumberOfVerts() == in->GetNumberOfVerts() &&
+        out->GetNumberOfLines() == in->GetNumberOfLines() && out->GetNumberOfPolys() == 0,
+      "%s: cells changed", what);
+    CHECK(!withCells || CellIds(out, 1) == std::vector<vtkIdType>({ 0, 1, 2 }),
+      "%s: the polyline changed", what);
+    for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+    {
+      CHECK(PointAt(out, i) == PointAt(in, i), "%s: point %lld moved", what, (long long)i);
+    }
+    CHECK(out->GetPointData()->GetArray("Temperature") == temp.Get(), "%s: point data", what);
+    CHECK(out->GetCellData()->GetArray("Tag") == in->GetCellData()->GetArray("Tag"),
+      "%s: cell data", what);
+    CHECK(out->GetFieldData()->GetArray("meta") == meta.Get(), "%s: field data", what);
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -1142,8 +1194,9 @@ int main(int argc, char* argv[])
     { "Cylinder", TestCylinder }, { "Regions", TestRegions }, { "NonManifold", TestNonManifold },
     { "Consistency", TestConsistency }, { "Robustness", TestRobustness },
     { "CellTypes", TestCellTypes }, { "FieldData", TestFieldData },
-    { "Determinism", TestDeterminism }, { "OpenMeshReference", TestOpenMeshReference },
-    { "Reuse", TestReuse }, { "PrintSelf", TestPrintSelf } };
+    { "NoPolygons", TestNoPolygons }, { "Determinism", TestDeterminism },
+    { "OpenMeshReference", TestOpenMeshReference }, { "Reuse", TestReuse },
+    { "PrintSelf", TestPrintSelf } };
   std::vector<std::string> run;
   if (argc > 1)
   {
