@@ -87,8 +87,12 @@ inline Vec3 SafeNormalize(const Vec3& v, double* length = nullptr)
 template <typename PointAt>
 Vec3 PolygonAreaVector(int n, PointAt&& pointAt)
 {
-  const Vec3 p0 = pointAt(0);
   Vec3 sum(0.0, 0.0, 0.0);
+  if (n < 3)
+  {
+    return sum; // no area; and a polygon of no points has no pointAt(0)
+  }
+  const Vec3 p0 = pointAt(0);
   for (int i = 1; i + 1 < n; ++i)
   {
     sum += OpenMesh::cross(pointAt(i) - p0, pointAt(i + 1) - p0);

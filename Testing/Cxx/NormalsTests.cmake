@@ -7,7 +7,7 @@ target_link_libraries(TestBoundaryAwareNormals PRIVATE
   ScanShade::Filters VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
   VTK::FiltersSources VTK::FiltersCore OpenMeshCore)
 foreach(case IN ITEMS Cube Cylinder Regions NonManifold Consistency Robustness CellTypes
-    FieldData NoPolygons Determinism OpenMeshReference Reuse PrintSelf)
+    FieldData NoPolygons EmptyPolygon Determinism OpenMeshReference Reuse PrintSelf)
   add_test(NAME Normals.${case} COMMAND TestBoundaryAwareNormals ${case})
 endforeach()
 

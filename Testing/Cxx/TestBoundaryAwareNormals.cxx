@@ -8,12 +8,14 @@
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCommand.h"
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkIntArray.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
+#include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -100,6 +102,28 @@ struct ErrorCounter
     watched->AddObserver(vtkCommand::WarningEvent, this->Command);
   }
 };
+
+// Coordinates that count the reads of points that are not there, instead of making them: a
+// read past the corners of a cell array shows up here in any build, not only under ASan.
+class vtkCheckedPoints : public vtkDoubleArray
+{
+public:
+  static vtkCheckedPoints* New();
+  vtkTypeMacro(vtkCheckedPoints, vtkDoubleArray);
+  using vtkDoubleArray::GetTuple;
+  void GetTuple(vtkIdType i, double* tuple) override
+  {
+    if (i < 0 || i >= this->GetNumberOfTuples())
+    {
+      ++this->OutOfRange;
+      std::fill(tuple, tuple + this->GetNumberOfComponents(), 0.0);
+      return;
+    }
+    this->Superclass::GetTuple(i, tuple);
+  }
+  int OutOfRange = 0;
+};
+vtkStandardNewMacro(vtkCheckedPoints);
 
 vtkSmartPointer<vtkPolyData> Run(vtkPolyData* input,
   const std::function<void(vtkBoundaryAwareNormals*)>& configure = nullptr, int* errors = nullptr)
@@ -994,6 +1018,36 @@ void TestNoPolygons()
 }
 
 //------------------------------------------------------------------------------
+// A polygon of no points, last in the cell array, with cell normals on: kept, normal (0,0,0), and
+// no point read for it (its first corner would lie one past the corners of the cell array).
+void TestEmptyPolygon()
+{
+  auto in =
+    MakeMesh({ { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 } }, { { 0, 1, 2 }, { 0, 2, 3 } });
+  in->GetPolys()->InsertNextCell(0);
+  vtkNew<vtkCheckedPoints> coordinates;
+  coordinates->DeepCopy(in->GetPoints()->GetData());
+  in->GetPoints()->SetData(coordinates);
+  int errors = 0;
+  auto out = Run(
+    in, [](vtkBoundaryAwareNormals* f) { f->ComputeCellNormalsOn(); }, &errors);
+  CHECK(errors == 0 && out->GetNumberOfPolys() == 3, "errors %d, %lld polygons", errors,
+    (long long)out->GetNumberOfPolys());
+  CHECK(CellIds(out, 2).empty(), "the empty polygon got points");
+  vtkDataArray* cn = out->GetCellData()->GetNormals();
+  const Vec expected[3] = { { 0, 0, 1 }, { 0, 0, 1 }, { 0, 0, 0 } };
+  for (vtkIdType c = 0; cn && c < 3; ++c)
+  {
+    double v[3];
+    cn->GetTuple(c, v);
+    CHECK(Vec({ v[0], v[1], v[2] }) == expected[c], "cell %lld normal (%g %g %g)", (long long)c,
+      v[0], v[1], v[2]);
+  }
+  CHECK(cn && cn->GetNumberOfTuples() == 3, "cell normals missing");
+  CHECK(coordinates->OutOfRange == 0, "%d reads of points outside [0, 4)", coordinates->OutOfRange);
+}
+
+//------------------------------------------------------------------------------
 // A lumpy sphere with sharp creases: enough work to be split across threads.
 vtkSmartPointer<vtkPolyData> LumpySphere(int res)
 {
@@ -1194,9 +1248,9 @@ int main(int argc, char* argv[])
     { "Cylinder", TestCylinder }, { "Regions", TestRegions }, { "NonManifold", TestNonManifold },
     { "Consistency", TestConsistency }, { "Robustness", TestRobustness },
     { "CellTypes", TestCellTypes }, { "FieldData", TestFieldData },
-    { "NoPolygons", TestNoPolygons }, { "Determinism", TestDeterminism },
-    { "OpenMeshReference", TestOpenMeshReference }, { "Reuse", TestReuse },
-    { "PrintSelf", TestPrintSelf } };
+    { "NoPolygons", TestNoPolygons }, { "EmptyPolygon", TestEmptyPolygon },
+    { "Determinism", TestDeterminism }, { "OpenMeshReference", TestOpenMeshReference },
+    { "Reuse", TestReuse }, { "PrintSelf", TestPrintSelf } };
   std::vector<std::string> run;
   if (argc > 1)
   {
