@@ -444,7 +444,9 @@ void vtkBoundaryAwareNormals::Internals::Build(
 //------------------------------------------------------------------------------
 // Polygons are kept whole (OpenMesh's PolyMesh takes n-gons); strips become triangles with VTK's
 // alternating winding. A polygon with a repeated point cannot be an OpenMesh face: it is kept
-// ("loose") for the output but takes no part in the topology.
+// ("loose") for the output but takes no part in the topology. Consecutive repeats are not
+// collapsed either: in Normals.Robustness, (2,1,1,0) would become the reversed twin of the face
+// (0,1,2), joined to it across edge 0-2, and turn that face's normal at point 0 to -z.
 void vtkBoundaryAwareNormals::Internals::CollectFaces(vtkPolyData* input)
 {
   this->NumberOfInputPoints = input->GetNumberOfPoints();
