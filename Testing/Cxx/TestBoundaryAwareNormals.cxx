@@ -871,6 +871,19 @@ void TestRobustness()
 }
 
 //------------------------------------------------------------------------------
+// Point data "Temperature", 100 + the point id: shows where each output point's data came from.
+void AddTemperature(vtkPolyData* pd)
+{
+  vtkNew<vtkFloatArray> temp;
+  temp->SetName("Temperature");
+  for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
+  {
+    temp->InsertNextValue(float(100 + i));
+  }
+  pd->GetPointData()->AddArray(temp);
+}
+
+//------------------------------------------------------------------------------
 // Verts, lines, polygons and strips together: cells stay in order and cell data aligned.
 void TestCellTypes()
 {
@@ -892,13 +905,7 @@ void TestCellTypes()
     tag->InsertNextValue(t);
   }
   in->GetCellData()->AddArray(tag);
-  vtkNew<vtkFloatArray> temp;
-  temp->SetName("Temperature");
-  for (vtkIdType i = 0; i < 7; ++i)
-  {
-    temp->InsertNextValue(float(100 + i));
-  }
-  in->GetPointData()->AddArray(temp);
+  AddTemperature(in);
 
   auto out = Run(in,
     [](vtkBoundaryAwareNormals* f)
@@ -984,13 +991,7 @@ void TestNoPolygons()
       tag->InsertNextValue(20);
       in->GetCellData()->AddArray(tag);
     }
-    vtkNew<vtkFloatArray> temp;
-    temp->SetName("Temperature");
-    for (vtkIdType i = 0; i < 8; ++i)
-    {
-      temp->InsertNextValue(float(100 + i));
-    }
-    in->GetPointData()->AddArray(temp);
+    AddTemperature(in);
     vtkNew<vtkIntArray> meta;
     meta->SetName("meta");
     meta->InsertNextValue(42);
@@ -1010,7 +1011,9 @@ void TestNoPolygons()
     {
       CHECK(PointAt(out, i) == PointAt(in, i), "%s: point %lld moved", what, (long long)i);
     }
-    CHECK(out->GetPointData()->GetArray("Temperature") == temp.Get(), "%s: point data", what);
+    CHECK(
+      out->GetPointData()->GetArray("Temperature") == in->GetPointData()->GetArray("Temperature"),
+      "%s: point data", what);
     CHECK(out->GetCellData()->GetArray("Tag") == in->GetCellData()->GetArray("Tag"),
       "%s: cell data", what);
     CHECK(out->GetFieldData()->GetArray("meta") == meta.Get(), "%s: field data", what);
