@@ -35,6 +35,16 @@ public:
   /// Ignored: see the class description (ShadingMode replaces it).
   void SetInterpolation(int) override {}
 
+  /// Ignored, the surface stays opaque: the CPU image is composited as opaque pixels with their
+  /// depth, and an opacity below 1 moved the actor into the translucent passes, which drew it
+  /// striped (depth peeling) or not at all.
+  void SetOpacity(double) override {}
+
+  /// Ignored: the CPU image carries no ids to select by (selection finds nothing here). The
+  /// superclass's takes its mapper for a vtkCompositePolyDataMapper2 unchecked: ParaView 5.11
+  /// calls it on every representation in a surface selection, which crashed.
+  void SetArrayIdNames(const char*, const char*) override {}
+
   ///@{
   /// Forwarded to both mappers (see vtkScanlinePolyDataMapper).
   void SetPerspectiveCorrect(bool on);

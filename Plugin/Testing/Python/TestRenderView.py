@@ -93,6 +93,27 @@ reader.Update()
 rgb3 = vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars()).reshape(300, 400, -1)[:, :, :3]
 check(np.any(rgb3 != rgb), "Phong and Gouraud differ in the view")
 
+# Opacity is ignored, as documented: the sphere stays opaque and drawn (below 1 it went to the
+# translucent passes and came out striped or vanished).
+display.Opacity = 0.5
+translucent = os.path.join(outdir, "RenderViewScanlineSurface-opacity.png")
+SaveScreenshot(translucent, view, ImageResolution=[400, 300], TransparentBackground=0)
+reader.SetFileName(translucent)
+reader.Modified()
+reader.Update()
+rgb4 = vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars()).reshape(300, 400, -1)[:, :, :3]
+check(np.array_equal(rgb4, rgb3), "Opacity 0.5 draws the Phong image unchanged")
+display.Opacity = 1.0
+
+# Surface selection visits every representation's mapper for its id arrays: with the plugin
+# loaded it crashed pvbatch (ParaView 5.11 takes any geometry mapper for a composite one). The
+# GPU cone must be selectable, the Scanline sphere selects nothing and must not crash.
+SetActiveSource(cone)
+SelectSurfaceCells(Rectangle=[0, 0, 399, 299], View=view)
+selected = cone.GetSelectionInput(0)
+check(selected is not None, "surface selection in a view with a Scanline Surface")
+ClearSelection(cone)
+
 if os.environ.get("SCANSHADE_REGENERATE_BASELINES"):
     shutil.copyfile(shot, baseline)
     print("baseline regenerated: " + baseline)
