@@ -26,6 +26,7 @@
 #include <limits>
 #include <memory>
 #include <numeric>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -156,10 +157,19 @@ bool HasRepeatedId(const int* ids, vtkIdType n)
     }
     return false;
   }
-  std::vector<int> sorted(ids, ids + n);
-  std::sort(sorted.begin(), sorted.end());
-  return std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
+  // A std::set, not a sorted std::vector: GCC 12 warns -Wfree-nonheap-object (a false positive)
+  // on the vector once this is inlined into the SMP functor.
+  std::set<int> seen;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    if (!seen.insert(ids[i]).second)
+    {
+      return true;
+    }
+  }
+  return false;
 }
+
 } // namespace
 
 //------------------------------------------------------------------------------
