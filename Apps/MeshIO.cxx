@@ -125,6 +125,25 @@ enum class PlyFormat
   BinaryBigEndian
 };
 
+// The words of a line, between spaces, tabs and carriage returns (as vtkPLY's get_words and
+// vtkOBJReader split them).
+void SplitWords(std::string_view line, std::vector<std::string_view>& words)
+{
+  auto separator = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
+  words.clear();
+  std::size_t i = 0;
+  while (i < line.size())
+  {
+    while (i < line.size() && separator(line[i]))
+      ++i;
+    const std::size_t begin = i;
+    while (i < line.size() && !separator(line[i]))
+      ++i;
+    if (i > begin)
+      words.push_back(line.substr(begin, i - begin));
+  }
+}
+
 // Reads lines as vtkPLY's get_words splits them: words between spaces, tabs and carriage returns.
 class PlyLines
 {
@@ -147,18 +166,7 @@ public:
       throw this->Error("line " + std::to_string(this->Line) + " is longer than " +
         std::to_string(kMaxPlyLine) + " characters");
     this->Offset = end + 1;
-    words.clear();
-    std::size_t i = 0;
-    while (i < line.size())
-    {
-      while (i < line.size() && IsSeparator(line[i]))
-        ++i;
-      const std::size_t begin = i;
-      while (i < line.size() && !IsSeparator(line[i]))
-        ++i;
-      if (i > begin)
-        words.push_back(line.substr(begin, i - begin));
-    }
+    SplitWords(line, words);
     return true;
   }
   std::size_t Offset = 0; // of the next line
@@ -169,7 +177,6 @@ public:
   }
 
 private:
-  static bool IsSeparator(char c) { return c == ' ' || c == '\t' || c == '\r'; }
   std::string_view Text;
   const std::string& Path;
 };
@@ -338,6 +345,7 @@ void CheckObjNumbers(const std::string& path)
   const MappedFile file(path);
   const std::string_view text = file.View();
   std::size_t lineNumber = 0;
+  std::vector<std::string_view> words;
   for (std::size_t begin = 0; begin < text.size();)
   {
     std::size_t end = text.find('\n', begin);
@@ -346,38 +354,23 @@ void CheckObjNumbers(const std::string& path)
     std::string_view line = text.substr(begin, end - begin);
     begin = end + 1;
     ++lineNumber;
-    line = line.substr(0, line.find('#'));
-    std::vector<std::string> words;
-    std::size_t i = 0;
-    auto space = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
-    while (i < line.size() && space(line[i]))
-      ++i;
+    SplitWords(line.substr(0, line.find('#')), words);
     // Only vertex lines: faces' ids are checked by the reader and the renderer.
-    if (line.size() - i < 2 || line[i] != 'v' ||
-      !(space(line[i + 1]) ||
-        ((line[i + 1] == 'n' || line[i + 1] == 't') && i + 2 < line.size() && space(line[i + 2]))))
+    if (words.empty() || (words[0] != "v" && words[0] != "vn" && words[0] != "vt"))
       continue;
-    while (i < line.size())
-    {
-      while (i < line.size() && space(line[i]))
-        ++i;
-      const std::size_t start = i;
-      while (i < line.size() && !space(line[i]))
-        ++i;
-      if (i > start)
-        words.emplace_back(line.substr(start, i - start));
-    }
     const std::size_t needed = words[0] == "vt" ? 1 : 3;
     bool good = words.size() >= needed + 1;
     for (std::size_t w = 1; good && w < words.size(); ++w)
     {
+      const std::string word(words[w]);
       char* stop = nullptr;
-      const double value = std::strtod(words[w].c_str(), &stop);
+      const double value = std::strtod(word.c_str(), &stop);
       good = *stop == '\0' && std::isfinite(value);
     }
     if (!good)
       throw RunError("cannot read '" + path + "' as OBJ: line " + std::to_string(lineNumber) +
-        " needs " + std::to_string(needed) + " or more finite numbers after '" + words[0] + "'");
+        " needs " + std::to_string(needed) + " or more finite numbers after '" +
+        std::string(words[0]) + "'");
   }
 }
 
