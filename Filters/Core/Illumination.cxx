@@ -26,7 +26,16 @@ IlluminationModel::IlluminationModel(
     prepared.positional = light.positional;
     prepared.intensity = static_cast<float>(light.intensity);
     glm::dvec3 axis = light.direction;
-    const double axisLength = glm::length(axis);
+    double axisLength = glm::length(axis);
+    if (!std::isfinite(axisLength) || axisLength < 1e-150)
+    {
+      // Only the direction counts: scaled to a largest component of 1 first, since the length
+      // of (1e308, 1e308, 1e308) overflows (the light then lit nothing) and that of 1e-200s
+      // underflows. Other lengths are used as they are, so their images keep every bit.
+      const double largest = std::max({ std::abs(axis.x), std::abs(axis.y), std::abs(axis.z) });
+      axis = largest > 0.0 && std::isfinite(largest) ? axis / largest : glm::dvec3(0.0);
+      axisLength = glm::length(axis);
+    }
     axis = axisLength > 0.0 ? axis / axisLength : glm::dvec3(0.0, 0.0, -1.0);
     if (light.positional)
     {

@@ -112,6 +112,20 @@ int main()
     const double both = IlluminationModel(m, { a, b }, kEye).Evaluate(kOrigin, kUp, kUp);
     CHECK_NEAR(both, 0.05 + 0.5 * 0.6 + 0.5 * 0.8 * std::sqrt(0.5), kTolerance);
   }
+  // A directional light given by a huge or a tiny vector lights as its unit vector does (the
+  // length of (1e308, 0, 1e308) overflowed, and the light lit nothing).
+  {
+    const Material m = MakeMaterial(0.05, 0.5, 0.0, 1.0);
+    const glm::dvec3 unit = glm::normalize(glm::dvec3(-1.0, 0.0, -1.0));
+    const float reference =
+      IlluminationModel(m, { Directional(unit, 0.8) }, kEye).Evaluate(kOrigin, kUp, kUp);
+    for (double scale : { 1e308, 1e-300 })
+    {
+      const float value =
+        IlluminationModel(m, { Directional(unit * scale, 0.8) }, kEye).Evaluate(kOrigin, kUp, kUp);
+      CHECK_NEAR(value, reference, 1e-6);
+    }
+  }
   // A light behind the surface adds neither diffuse nor a highlight, even for a viewer on r.
   {
     const glm::dvec3 s(0.3, 0.0, -1.0); // below the surface
