@@ -274,8 +274,25 @@ int vtkBumpNormals::RequestData(vtkInformation* vtkNotUsed(request),
     this->GetNumberOfInputConnections(1) > 0 ? vtkImageData::GetData(inputVector[1]) : nullptr;
   this->NormalsComputed = false;
   output->Initialize();
+  if (!input)
+  {
+    return 1;
+  }
+  if (input->GetNumberOfPolys() + input->GetNumberOfStrips() == 0)
+  {
+    // Nothing to bump (an empty piece, points, lines): the input passes through as
+    // vtkBoundaryAwareNormals passes it, whatever the heights or texture coordinates are.
+    std::string error;
+    if (!vtkBoundaryAwareNormals::ValidatePolyData(input, error))
+    {
+      vtkErrorMacro(<< error);
+      return 1;
+    }
+    output->ShallowCopy(input);
+    return 1;
+  }
   scanshade::HeightMap map;
-  if (!input || !this->ValidateInput(input, image, map) || input->GetNumberOfPoints() == 0)
+  if (!this->ValidateInput(input, image, map) || input->GetNumberOfPoints() == 0)
   {
     return 1;
   }
@@ -302,8 +319,7 @@ int vtkBumpNormals::RequestData(vtkInformation* vtkNotUsed(request),
   vtkDataArray* normals = pd->GetNormals();
   if (!normals)
   {
-    // No polygons or strips (vtkBoundaryAwareNormals passed them through): nothing to bump.
-    output->ShallowCopy(input);
+    vtkErrorMacro("vtkBoundaryAwareNormals gave the surface no normals.");
     return 1;
   }
   const vtkIdType numPoints = surface->GetNumberOfPoints();

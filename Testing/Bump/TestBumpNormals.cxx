@@ -331,6 +331,27 @@ int ComputedNormals()
     CHECK(out->GetPointData()->GetArray("h") == line->GetPointData()->GetArray("h") &&
         !out->GetPointData()->GetNormals(),
       "no polygons: point data changed");
+    // Nor does it need what bumping would read: texture coordinates for a height image, the
+    // height array (vtkScanlineShade's Gouraud path with a bump map reaches here).
+    line->GetPointData()->SetTCoords(nullptr);
+    line->GetPointData()->RemoveArray("h");
+    vtkNew<vtkImageData> heights;
+    heights->SetDimensions(4, 4, 1);
+    heights->AllocateScalars(VTK_FLOAT, 1);
+    for (bool imageMode : { true, false })
+    {
+      vtkNew<vtkBumpNormals> lineBump;
+      ErrorCounter lineErrors(lineBump);
+      lineBump->SetInputData(line);
+      if (imageMode)
+        lineBump->SetHeightImageData(heights);
+      else
+        lineBump->SetHeightArrayName("h");
+      lineBump->Update();
+      CHECK(lineErrors.Errors == 0 && lineBump->GetOutput()->GetNumberOfLines() == 1,
+        "no polygons, no %s: %d errors, %lld lines", imageMode ? "texture coordinates" : "heights",
+        lineErrors.Errors, static_cast<long long>(lineBump->GetOutput()->GetNumberOfLines()));
+    }
   }
   return 0;
 }
