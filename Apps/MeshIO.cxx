@@ -411,10 +411,13 @@ void CheckBinaryStlLength(const std::string& path)
     throw RunError("cannot read '" + path + "' as binary STL: it is shorter than its header");
   const std::uint64_t declared = std::uint64_t(count[0]) | std::uint64_t(count[1]) << 8 |
     std::uint64_t(count[2]) << 16 | std::uint64_t(count[3]) << 24;
-  // 80 header bytes, a 32-bit count, 50 bytes a facet. VTK ignores the count (many writers get
-  // it wrong) and reads whole facets to the end: a file cut short loses facets unnoticed.
+  // 80 header bytes, a 32-bit count, 50 bytes a facet. VTK ignores the count, which many
+  // writers get wrong (0, 0xffffffff, or one short), and reads whole facets to the end: a file
+  // holding fewer facets than it declares lost the rest unnoticed. Only that is refused; a
+  // count below what the file holds, or bytes after the last whole facet, are read as VTK reads
+  // them.
   const std::uint64_t held = (size - 84) / 50;
-  if (declared > held || ((size - 84) % 50 != 0 && declared != held))
+  if (declared > held && declared != 0xffffffffu)
     throw RunError("cannot read '" + path + "' as binary STL: it declares " +
       std::to_string(declared) + " facets and holds " + std::to_string(held) +
       ((size - 84) % 50 != 0 ? " and part of another" : ""));

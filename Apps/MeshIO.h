@@ -22,7 +22,8 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path);
 void CheckPlyStructure(const std::string& path);
 
 /// For a file VTK's STL reader reads as binary: throws RunError when it holds fewer facets than
-/// its header declares or ends inside a facet (VTK reads whole facets until the end, silently).
+/// its header declares (VTK reads the whole facets there are, silently), unless the count is
+/// 0xffffffff, a known stand-in for "unknown".
 void CheckBinaryStlLength(const std::string& path);
 
 } // namespace scanshade::app
