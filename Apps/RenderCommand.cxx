@@ -258,6 +258,25 @@ vtkSmartPointer<vtkPolyData> BuiltInSource(const std::string& source, int resolu
   return mesh;
 }
 
+// v scaled to a largest component of 1 (NaN components if it has an infinite one): lengths and
+// cross products of huge or tiny coordinates then neither overflow nor underflow.
+std::array<double, 3> Scaled(const std::array<double, 3>& v)
+{
+  const double largest = std::max({ std::abs(v[0]), std::abs(v[1]), std::abs(v[2]) });
+  return { v[0] / largest, v[1] / largest, v[2] / largest };
+}
+
+// Whether two scaled, non-zero vectors are within 1e-9 radians of parallel:
+// |a x b| = |a| |b| sin(angle).
+bool Parallel(const std::array<double, 3>& a, const std::array<double, 3>& b)
+{
+  std::array<double, 3> cross;
+  for (int k = 0; k < 3; ++k)
+    cross[k] = a[(k + 1) % 3] * b[(k + 2) % 3] - a[(k + 2) % 3] * b[(k + 1) % 3];
+  return std::hypot(cross[0], cross[1], cross[2]) <=
+    1e-9 * std::hypot(a[0], a[1], a[2]) * std::hypot(b[0], b[1], b[2]);
+}
+
 // A camera built from the options, starting from VTK's reset camera on the bounds.
 vtkSmartPointer<vtkCamera> MakeCamera(const RenderOptions& o, vtkPolyData* mesh)
 {
@@ -283,27 +302,24 @@ vtkSmartPointer<vtkCamera> MakeCamera(const RenderOptions& o, vtkPolyData* mesh)
   up = o.ViewUp.value_or(up);
   if (position == focal)
     throw UsageError("the camera position and the focal point coincide");
-  // Scaled by its largest component first, so that squares of huge coordinates do not overflow.
-  std::array<double, 3> direction{ focal[0] - position[0], focal[1] - position[1],
-    focal[2] - position[2] };
-  const double largest = std::max({ std::abs(direction[0]), std::abs(direction[1]),
-    std::abs(direction[2]), std::abs(up[0]), std::abs(up[1]), std::abs(up[2]) });
-  if (!std::isfinite(largest))
+  const std::array<double, 3> direction =
+    Scaled({ focal[0] - position[0], focal[1] - position[1], focal[2] - position[2] });
+  if (!std::isfinite(direction[0] + direction[1] + direction[2])) // NaN from an infinite one
     throw UsageError("the camera position and focal point are too far apart");
   if (up == std::array<double, 3>{ 0.0, 0.0, 0.0 })
     throw UsageError("--view-up must not be zero");
-  std::array<double, 3> d, u, cross;
-  for (int k = 0; k < 3; ++k)
+  if (Parallel(direction, Scaled(up)))
   {
-    d[k] = direction[k] / largest;
-    u[k] = up[k] / largest;
+    if (o.ViewUp)
+      throw UsageError("--view-up must not be parallel to the view direction");
+    // The reset camera's up (0,1,0) along a view from above or below: the axis the view is
+    // least along instead, as a user looking straight down would expect some up.
+    int least = 0;
+    for (int k = 1; k < 3; ++k)
+      least = std::abs(direction[k]) < std::abs(direction[least]) ? k : least;
+    up = { 0.0, 0.0, 0.0 };
+    up[least] = 1.0;
   }
-  for (int k = 0; k < 3; ++k)
-    cross[k] = d[(k + 1) % 3] * u[(k + 2) % 3] - d[(k + 2) % 3] * u[(k + 1) % 3];
-  // |d x u| = |d| |u| sin(angle): within 1e-9 radians of parallel, no "up" is left.
-  if (std::hypot(cross[0], cross[1], cross[2]) <=
-    1e-9 * std::hypot(d[0], d[1], d[2]) * std::hypot(u[0], u[1], u[2]))
-    throw UsageError("--view-up must not be parallel to the view direction");
   camera->SetFocalPoint(focal.data());
   camera->SetPosition(position.data());
   camera->SetViewUp(up.data());
