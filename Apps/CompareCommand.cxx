@@ -4,6 +4,7 @@
 #include "ImageIO.h"
 #include "VtkErrors.h"
 
+#include <vtkAbstractArray.h>
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
 #include <vtkImageDifference.h>
@@ -11,6 +12,7 @@
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkUnsignedCharArray.h>
+#include <vtkVariant.h>
 
 #include <algorithm>
 #include <cstring>
@@ -58,7 +60,7 @@ Comparison CompareRawArrays(vtkImageData* test, vtkImageData* baseline)
   vtkNew<vtkUnsignedCharArray> marks;
   marks->SetNumberOfTuples(pixels);
   marks->FillValue(0);
-  auto differs = [&](vtkDataArray* x, vtkDataArray* y)
+  auto differs = [&](vtkAbstractArray* x, vtkAbstractArray* y)
   {
     if (!x || !y || x->GetDataType() != y->GetDataType() ||
       x->GetNumberOfComponents() != y->GetNumberOfComponents() ||
@@ -69,27 +71,36 @@ Comparison CompareRawArrays(vtkImageData* test, vtkImageData* baseline)
       return;
     }
     const int components = x->GetNumberOfComponents();
+    // Numbers bit for bit; bits (a vtkBitArray's value size is 0, and its variants are empty)
+    // by component, strings by value.
+    vtkDataArray* xData = vtkDataArray::SafeDownCast(x);
+    vtkDataArray* yData = vtkDataArray::SafeDownCast(y);
+    const bool numbers = xData && x->GetDataTypeSize() > 0;
     const std::size_t bytes = std::size_t(x->GetDataTypeSize());
-    const auto* p = static_cast<const unsigned char*>(x->GetVoidPointer(0));
-    const auto* q = static_cast<const unsigned char*>(y->GetVoidPointer(0));
+    const auto* p = numbers ? static_cast<const unsigned char*>(x->GetVoidPointer(0)) : nullptr;
+    const auto* q = numbers ? static_cast<const unsigned char*>(y->GetVoidPointer(0)) : nullptr;
     for (vtkIdType i = 0; i < pixels * components; ++i)
     {
-      if (std::memcmp(p + i * bytes, q + i * bytes, bytes) != 0)
+      const vtkIdType tuple = i / components;
+      const int component = int(i % components);
+      if (numbers ? std::memcmp(p + i * bytes, q + i * bytes, bytes) != 0
+          : xData ? xData->GetComponent(tuple, component) != yData->GetComponent(tuple, component)
+                  : x->GetVariantValue(i) != y->GetVariantValue(i))
       {
         result.Error += 1.0;
-        marks->SetValue(i / components, 255);
+        marks->SetValue(tuple, 255);
       }
     }
   };
   for (int k = 0; k < a->GetNumberOfArrays(); ++k)
   {
-    vtkDataArray* x = a->GetArray(k);
-    differs(x, x && x->GetName() ? b->GetArray(x->GetName()) : nullptr);
+    vtkAbstractArray* x = a->GetAbstractArray(k);
+    differs(x, x && x->GetName() ? b->GetAbstractArray(x->GetName()) : nullptr);
   }
   for (int k = 0; k < b->GetNumberOfArrays(); ++k)
   {
-    vtkDataArray* y = b->GetArray(k);
-    if (!y || !y->GetName() || !a->GetArray(y->GetName()))
+    vtkAbstractArray* y = b->GetAbstractArray(k);
+    if (!y || !y->GetName() || !a->GetAbstractArray(y->GetName()))
       differs(nullptr, y);
   }
   result.Difference = vtkSmartPointer<vtkImageData>::New();

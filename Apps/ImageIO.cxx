@@ -67,28 +67,28 @@ void WriteThenRename(vtkImageWriter* pngWriter, vtkXMLImageDataWriter* xmlWriter
 // grey (one byte a pixel, whatever the file holds), and says what is wrong.
 void CheckPngDecodes(const std::string& path)
 {
-  png_image image;
-  std::memset(&image, 0, sizeof(image));
-  image.version = PNG_IMAGE_VERSION;
+  // Frees libpng's state (and its open file) on every way out, a bad_alloc included.
+  struct Image : png_image
+  {
+    Image()
+      : png_image()
+    {
+      this->version = PNG_IMAGE_VERSION;
+    }
+    ~Image() { png_image_free(this); }
+  } image;
+  auto fail = [&](const std::string& what)
+  { return RunError("cannot read '" + path + "' as PNG: " + what); };
   if (!png_image_begin_read_from_file(&image, path.c_str()))
-  {
-    throw RunError("cannot read '" + path + "' as PNG: " + image.message);
-  }
+    throw fail(image.message);
   // The command line's own cap on an image's pixels (16384 x 16384, 256 MiB decoded here).
-  if (std::uint64_t(image.width) * image.height > kMaxImagePixels)
-  {
-    png_image_free(&image);
-    throw RunError("cannot read '" + path + "' as PNG: " + std::to_string(image.width) + "x" +
-      std::to_string(image.height) + " is more pixels than 16384x16384");
-  }
+  if (std::uint64_t(image.width) * image.height > std::uint64_t(kMaxImagePixels))
+    throw fail(std::to_string(image.width) + "x" + std::to_string(image.height) +
+      " is more pixels than 16384x16384");
   image.format = PNG_FORMAT_GRAY;
   std::vector<png_byte> pixels(PNG_IMAGE_SIZE(image));
   if (!png_image_finish_read(&image, nullptr, pixels.data(), 0, nullptr))
-  {
-    const std::string message = image.message;
-    png_image_free(&image);
-    throw RunError("cannot read '" + path + "' as PNG: " + message);
-  }
+    throw fail(image.message);
 }
 
 vtkSmartPointer<vtkImageData> ReadPng(const std::string& path)

@@ -89,6 +89,16 @@ scanshade_add_rejection_tests(extreme ${extreme_cases})
 add_test(NAME CommandLine.RejectsNoCommand
   COMMAND "${CMAKE_COMMAND}" "-DSCANSHADE=$<TARGET_FILE:scanshade>" "-DARGS="
     -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectRejected.cmake")
+# Looking straight down: the reset camera's view-up (0,1,0) is along the view, so another axis
+# takes its place (a degenerate view drew nothing before).
+add_test(NAME CommandLine.TopDownCamera
+  COMMAND scanshade render --camera-position 0,5,0 --size 64x64 --stats -o "${out}/top-down.png")
+set_tests_properties(CommandLine.TopDownCamera PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"pixels_shaded\": [1-9]")
+add_test(NAME CommandLine.AcceptsMeshVariants
+  COMMAND "${CMAKE_COMMAND}" "-DSCANSHADE=$<TARGET_FILE:scanshade>"
+    "-DMESHES=${PROJECT_SOURCE_DIR}/Data/Meshes" "-DOUTPUT_DIR=${out}/mesh-variants"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/ExpectAcceptedMeshes.cmake")
 add_test(NAME CommandLine.CompareSafety
   COMMAND "${CMAKE_COMMAND}" "-DSCANSHADE=$<TARGET_FILE:scanshade>"
     "-DDATA=${PROJECT_SOURCE_DIR}/Data/Compare" "-DOUTPUT_DIR=${out}/compare-safety"

@@ -26,6 +26,11 @@ if(NOT EXISTS "${diff}")
   message(FATAL_ERROR "no difference image for a failed exact comparison of two .vti files")
 endif()
 
+# A bit array differing in one value (vtkBitArray's value size is 0: a byte comparison of it
+# always matched).
+compare(1 "${DATA}/bits-a.vti" "${DATA}/bits-b.vti" --exact)
+compare(0 "${DATA}/bits-a.vti" "${DATA}/bits-a.vti" --exact)
+
 # --diff naming the test image or the baseline is refused before anything is written.
 configure_file("${DATA}/red.png" "${OUTPUT_DIR}/test.png" COPYONLY)
 file(SHA256 "${OUTPUT_DIR}/test.png" before)
