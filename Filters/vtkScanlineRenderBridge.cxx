@@ -71,6 +71,14 @@ bool IsFinite(const double v[3])
   return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
 }
 
+// The core shades in float: a coefficient or an intensity finite as a double but not as a float
+// (1e39, 1e308) became inf there, and 0 * inf NaN in the image (--ks 1e308 --no-clamp gave 1013
+// NaN pixels in 128 x 128). Finite floats overflow at most to inf, never to NaN.
+bool FitsFloat(double v)
+{
+  return std::abs(v) <= double(std::numeric_limits<float>::max());
+}
+
 void TransformPoint(vtkMatrix4x4* m, const double in[3], double out[3])
 {
   const double homogeneous[4] = { in[0], in[1], in[2], 1.0 };
@@ -101,9 +109,9 @@ bool ConvertLights(vtkLightCollection* lights, vtkCamera* camera,
       continue;
     }
     const double intensity = light->GetIntensity() * Luminance(light->GetDiffuseColor());
-    if (!(intensity >= 0.0) || !std::isfinite(intensity))
+    if (!(intensity >= 0.0) || !FitsFloat(intensity))
     {
-      error = "a light's intensity must be finite and not negative";
+      error = "a light's intensity must be finite (within float range) and not negative";
       return false;
     }
     double position[3], focalPoint[3];
@@ -780,12 +788,12 @@ bool RenderBridge::Render(
   // vtkSetClampMacro (and vtkProperty's setters) let NaN through: a NaN coefficient would reach
   // every pixel. Infinite ones too (ambient inf gives inf without clamping, NaN after 0 * inf).
   const Material& m = scene.Surface;
-  if (!std::isfinite(m.ambient) || !std::isfinite(m.diffuse) || !std::isfinite(m.specular) ||
-    !std::isfinite(m.shininess) || !std::isfinite(settings.Background) || m.ambient < 0.0 ||
+  if (!FitsFloat(m.ambient) || !FitsFloat(m.diffuse) || !FitsFloat(m.specular) ||
+    !FitsFloat(m.shininess) || !FitsFloat(settings.Background) || m.ambient < 0.0 ||
     m.diffuse < 0.0 || m.specular < 0.0 || m.shininess < 0.0)
   {
     error = "the material (ambient, diffuse, specular, specular power) and the background must "
-            "be finite and not negative";
+            "be finite (within float range) and not negative";
     return false;
   }
   scene.Mesh = &this->Mesh;

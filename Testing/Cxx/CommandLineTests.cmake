@@ -74,6 +74,9 @@ set(extreme_cases
   "CameraAtFocalPointOrigin|render^^--camera-position^^0,0,0^^--focal-point^^0,0,0^^-o^^${out}/origin.png"
   "ViewUpAlongView|render^^--camera-position^^0,0,5^^--view-up^^0,0,1^^-o^^${out}/up.png"
   "ResolutionBeyondCap|render^^--resolution^^4097^^-o^^${out}/resolution.png"
+  # Finite doubles beyond float range: inf in the core's float shading, NaN pixels after 0 * inf.
+  "SpecularBeyondFloat|render^^--ks^^1e39^^--no-clamp^^-o^^${out}/ks-beyond-float.vti"
+  "LightBeyondFloat|render^^--light^^1,1,1,1e308^^--no-clamp^^-o^^${out}/light-beyond-float.vti"
   # Files VTK's readers take on trust: they crashed the program, or lost data silently.
   "TruncatedAsciiPly|render^^--input^^${bad}/short.ply^^-o^^${out}/short-ply.png"
   "TruncatedBinaryPly|render^^--input^^${bad}/truncated-binary.ply^^-o^^${out}/binary-ply.png"
