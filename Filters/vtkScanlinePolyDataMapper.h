@@ -3,11 +3,12 @@
  * @brief   A vtkPolyDataMapper that shades on the CPU with the lecture's scanline algorithms.
  *
  * Use it as any mapper: give it to a vtkActor in a vtkRenderer. At render time it takes the
- * renderer's active camera and lights (a headlight when there are none), the actor's matrix and
- * vtkProperty -- Interpolation (VTK_FLAT, VTK_GOURAUD, VTK_PHONG; PBR is shaded as Phong),
- * Ambient, Diffuse, Specular, SpecularPower, their colours reduced to Rec. 709 luminance,
- * BackfaceCulling -- and the renderer's ambient colour and two-sided lighting, and renders a
- * monochrome image on the CPU with the same render path as vtkScanlineShade.
+ * renderer's active camera and lights (with none switched on, a headlight if the renderer
+ * creates lights automatically, as vtkRenderer does by default and ParaView's views do not), the
+ * actor's matrix and vtkProperty -- Interpolation (VTK_FLAT, VTK_GOURAUD, VTK_PHONG; PBR is shaded
+ * as Phong), Ambient, Diffuse, Specular, SpecularPower, their colours reduced to Rec. 709
+ * luminance, BackfaceCulling -- and the renderer's ambient colour and two-sided lighting, and
+ * renders a monochrome image on the CPU with the same render path as vtkScanlineShade.
  *
  * RenderImage() does that without any OpenGL context and returns the vtkImageData (point
  * arrays Intensity, Depth, Mask; see vtkScanlineShade). Inside a live vtkRenderWindow,

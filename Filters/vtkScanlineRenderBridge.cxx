@@ -92,7 +92,7 @@ void TransformPoint(vtkMatrix4x4* m, const double in[3], double out[3])
 
 } // namespace
 
-bool ConvertLights(vtkLightCollection* lights, vtkCamera* camera,
+bool ConvertLights(vtkLightCollection* lights, vtkCamera* camera, bool automaticLight,
   const AttenuationOverride& attenuation, std::vector<Light>& converted, std::string& error)
 {
   converted.clear();
@@ -158,7 +158,9 @@ bool ConvertLights(vtkLightCollection* lights, vtkCamera* camera,
     }
     converted.push_back(l);
   }
-  if (!anyLight)
+  // Every light switched on is converted: none converted is vtkRenderer's "no light is on",
+  // which it counts (not the lights it holds) before it creates one.
+  if (converted.empty() && automaticLight)
   {
     // VTK's automatic light: a white headlight of intensity 1.
     Light headlight;
@@ -673,7 +675,8 @@ bool ConvertActor(vtkRenderer* renderer, vtkActor* actor, const AttenuationOverr
   vtkCamera* camera = renderer->GetActiveCamera();
   const double aspect = size[1] > 0 ? double(size[0]) / size[1] : 1.0;
   scene.View = ConvertCamera(camera, aspect);
-  if (!ConvertLights(renderer->GetLights(), camera, attenuation, scene.Lights, error))
+  if (!ConvertLights(renderer->GetLights(), camera, renderer->GetAutomaticLightCreation() != 0,
+        attenuation, scene.Lights, error))
   {
     return false;
   }

@@ -90,8 +90,10 @@ double Luminance(const double rgb[3]);
 Camera ConvertCamera(vtkCamera* camera, double aspect);
 
 /// The switched-on lights of the collection, headlights and camera lights placed relative to
-/// the camera as vtkRenderer places them; with no light on, one headlight (VTK's default).
-bool ConvertLights(vtkLightCollection* lights, vtkCamera* camera,
+/// the camera as vtkRenderer places them. With no light on and automaticLight, one white
+/// headlight of intensity 1, as vtkRenderer creates when its AutomaticLightCreation is on (VTK's
+/// default; ParaView's views turn it off, and draw unlit then).
+bool ConvertLights(vtkLightCollection* lights, vtkCamera* camera, bool automaticLight,
   const AttenuationOverride& attenuation, std::vector<Light>& converted, std::string& error);
 
 /// Resets camera on bounds exactly as vtkRenderer::ResetCamera does for a viewport of the

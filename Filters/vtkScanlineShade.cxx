@@ -156,7 +156,7 @@ bool vtkScanlineShade::Render(vtkDataObject* input, vtkImageData* bumpMap, vtkIm
   scene.View = scanshade::ConvertCamera(camera, aspect);
   const scanshade::AttenuationOverride attenuation = scanshade::MakeAttenuationOverride(
     static_cast<scanshade::AttenuationLaw>(this->AttenuationMode), this->AttenuationK);
-  if (!scanshade::ConvertLights(this->Lights, camera, attenuation, scene.Lights, error))
+  if (!scanshade::ConvertLights(this->Lights, camera, true, attenuation, scene.Lights, error))
   {
     vtkErrorMacro(<< error);
     return false;

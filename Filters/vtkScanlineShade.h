@@ -15,7 +15,7 @@
  * VTK_GOURAUD and VTK_PHONG; Ambient is the product Ia*ka; Diffuse (kd), Specular (ks),
  * SpecularPower (t). Lights are vtkLights: positional ones attenuate by their
  * AttenuationValues 1/(a0 + a1 d + a2 d^2) unless AttenuationMode overrides them; with no light
- * added, a headlight. With no Camera set, the camera is reset on the input's bounds as
+ * switched on, a headlight. With no Camera set, the camera is reset on the input's bounds as
  * vtkRenderer::ResetCamera does (view direction -z, view up +y, 30 degrees).
  *
  * Pieces: the input is the piece the output is asked for (UpdatePiece, or one rank of an MPI
@@ -73,7 +73,8 @@ public:
   ///@}
 
   ///@{
-  /// Lights, as vtkRenderer holds them. With none, a headlight.
+  /// Lights, as vtkRenderer holds them. With none switched on, a headlight (vtkRenderer's
+  /// automatic light).
   void AddLight(vtkLight* light);
   void RemoveAllLights();
   vtkLightCollection* GetLights() { return this->Lights; }

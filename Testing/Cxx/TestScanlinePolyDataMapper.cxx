@@ -143,6 +143,45 @@ int main(int argc, char* argv[])
     }
     CHECK(SameArrays(mapper->RenderImage(renderer, actor), shade->GetOutput()));
 
+    // No light switched on: a headlight, as vtkRenderer creates one, only while the renderer
+    // creates lights automatically (ParaView's views do not, and draw unlit). The filter,
+    // which has no renderer, lights a headlight with none switched on.
+    {
+      vtkNew<vtkScanlineShade> headlit;
+      headlit->SetInputConnection(sphere->GetOutputPort());
+      headlit->SetImageSize(200, 150);
+      headlit->SetCamera(camera);
+      headlit->SetAmbient(0.2 * 0.5);
+      headlit->SetDiffuse(0.7);
+      headlit->SetSpecular(0.3);
+      headlit->SetSpecularPower(30.0);
+      headlit->Update();
+      vtkNew<vtkImageData> none;
+      none->DeepCopy(headlit->GetOutput());
+      vtkNew<vtkLight> off;
+      off->SwitchOff();
+      headlit->AddLight(off);
+      headlit->Update();
+      CHECK(SameArrays(headlit->GetOutput(), none)); // a switched-off light is no light
+      light->SwitchOff();
+      CHECK(SameArrays(mapper->RenderImage(renderer, actor), none));
+      renderer->AutomaticLightCreationOff();
+      renderer->RemoveAllLights(); // none at all, as in a ParaView view with its light kit off
+      vtkImageData* unlit = mapper->RenderImage(renderer, actor);
+      auto* values = vtkFloatArray::SafeDownCast(unlit->GetPointData()->GetArray("Intensity"));
+      auto* covered = vtkUnsignedCharArray::SafeDownCast(unlit->GetPointData()->GetArray("Mask"));
+      int ambientOnly = 0, coveredPixels = 0;
+      for (vtkIdType i = 0; values && covered && i < unlit->GetNumberOfPoints(); ++i)
+      {
+        coveredPixels += covered->GetValue(i) ? 1 : 0;
+        ambientOnly += covered->GetValue(i) && values->GetValue(i) == float(0.2 * 0.5) ? 1 : 0;
+      }
+      CHECK(coveredPixels > 1000 && ambientOnly == coveredPixels);
+      renderer->AutomaticLightCreationOn();
+      light->SwitchOn();
+      renderer->AddLight(light);
+    }
+
     // Composite input, as ParaView hands mappers.
     vtkNew<vtkMultiBlockDataSet> blocks;
     sphere->Update();
