@@ -2,8 +2,9 @@
 # Runs a test command under a fresh virtual X server: xvfb-run on a randomly chosen display (not
 # -a, whose pick of the first free display races with any other Xvfb being started). When the X
 # server itself fails -- Xvfb does not start, or the client cannot connect -- the attempt is
-# repeated on another display, at most three times; a failure of the test itself is never
-# retried.
+# repeated on another display after a pause (under load a server can fail several times in a
+# row: three attempts within 3 s all failed once while two builds ran), at most five times; a
+# failure of the test itself is never retried.
 #   scripts/xvfb-test.sh [-s "Xvfb options"] COMMAND [ARGS...]
 set -uo pipefail
 server_args="-screen 0 1280x1024x24"
@@ -13,7 +14,7 @@ if [ "${1:-}" = "-s" ]; then
 fi
 log=$(mktemp)
 trap 'rm -f "$log"' EXIT
-for attempt in 1 2 3; do
+for attempt in 1 2 3 4 5; do
   display=$((100 + RANDOM % 800))
   xvfb-run -n "$display" -s "$server_args" "$@" > "$log" 2>&1
   status=$?
@@ -23,5 +24,6 @@ for attempt in 1 2 3; do
     exit $status
   fi
   echo "xvfb-test: the X server failed on display :$display (attempt $attempt); retrying" >&2
+  sleep "$attempt"
 done
 exit $status
