@@ -613,7 +613,7 @@ bool RenderBridge::UpdateMesh(vtkDataObject* input, const MeshRequest& request, 
   // Checked whatever the mode and input, so that every path agrees; the renderer and
   // vtkBumpNormals take the scale as a float.
   const bool bump = request.BumpImage || !request.BumpArray.empty();
-  if (bump && !(std::abs(request.BumpScale) <= std::numeric_limits<float>::max()))
+  if (bump && !FitsFloat(request.BumpScale))
   {
     error = "BumpScale is not finite (or beyond float range)";
     return false;
