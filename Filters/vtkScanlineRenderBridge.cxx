@@ -229,11 +229,10 @@ public:
 
   bool Append(vtkPolyData* input)
   {
-    // Validate before any filter reads the input: vtkBumpNormals trusts point ids and array
-    // sizes. Without filters, this extraction is also the leaf.
-    TriangleMesh leaf;
-    if (!this->ExtractPoints(input, leaf) || !this->ExtractTriangles(input, leaf) ||
-      !this->CheckBumpArrays(input))
+    // Validated before any filter reads the input (vtkBumpNormals trusts point ids and array
+    // sizes) by the checks extraction makes, without extracting: the leaf is extracted (and
+    // polygons triangulated) once, from what the filters give.
+    if (!this->CheckPointsAndIds(input) || !this->CheckBumpArrays(input))
     {
       return false;
     }
@@ -258,13 +257,10 @@ public:
         return false;
       }
     }
-    if (source != input)
+    TriangleMesh leaf;
+    if (!this->ExtractPoints(source, leaf) || !this->ExtractTriangles(source, leaf))
     {
-      leaf = TriangleMesh();
-      if (!this->ExtractPoints(source, leaf) || !this->ExtractTriangles(source, leaf))
-      {
-        return false;
-      }
+      return false;
     }
     if (this->Request.BumpImage && this->Request.BumpPerPixel &&
       !this->ExtractTexCoords(source, leaf))
@@ -399,6 +395,64 @@ private:
     return true;
   }
 
+  bool CheckPoint(vtkIdType i, const double p[3])
+  {
+    if (IsFinite(p))
+    {
+      return true;
+    }
+    std::ostringstream message;
+    message << "point " << i << " has a non-finite coordinate";
+    this->Error = message.str();
+    return false;
+  }
+
+  bool CheckIds(vtkIdType pointCount, vtkIdType size, const vtkIdType* ids)
+  {
+    for (vtkIdType k = 0; k < size; ++k)
+    {
+      if (ids[k] < 0 || ids[k] >= pointCount)
+      {
+        std::ostringstream message;
+        message << "a cell references point " << ids[k] << " but there are only " << pointCount
+                << " points";
+        this->Error = message.str();
+        return false;
+      }
+    }
+    return true;
+  }
+
+  // What ExtractPoints and ExtractTriangles check, without building anything.
+  bool CheckPointsAndIds(vtkPolyData* input)
+  {
+    const vtkIdType count = input->GetNumberOfPoints();
+    for (vtkIdType i = 0; i < count; ++i)
+    {
+      double p[3];
+      input->GetPoint(i, p);
+      if (!this->CheckPoint(i, p))
+      {
+        return false;
+      }
+    }
+    for (vtkCellArray* cells : { input->GetPolys(), input->GetStrips() })
+    {
+      auto it = vtkSmartPointer<vtkCellArrayIterator>::Take(cells->NewIterator());
+      for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+      {
+        vtkIdType size;
+        const vtkIdType* ids;
+        it->GetCurrentCell(size, ids);
+        if (!this->CheckIds(count, size, ids))
+        {
+          return false;
+        }
+      }
+    }
+    return true;
+  }
+
   bool ExtractPoints(vtkPolyData* input, TriangleMesh& leaf)
   {
     const vtkIdType count = input->GetNumberOfPoints();
@@ -407,11 +461,8 @@ private:
     {
       double p[3];
       input->GetPoint(i, p);
-      if (!IsFinite(p))
+      if (!this->CheckPoint(i, p))
       {
-        std::ostringstream message;
-        message << "point " << i << " has a non-finite coordinate";
-        this->Error = message.str();
         return false;
       }
       leaf.Points[i] = glm::dvec3(p[0], p[1], p[2]);
@@ -423,20 +474,7 @@ private:
   {
     const vtkIdType pointCount = input->GetNumberOfPoints();
     auto checkIds = [&](vtkIdType size, const vtkIdType* ids)
-    {
-      for (vtkIdType k = 0; k < size; ++k)
-      {
-        if (ids[k] < 0 || ids[k] >= pointCount)
-        {
-          std::ostringstream message;
-          message << "a cell references point " << ids[k] << " but there are only " << pointCount
-                  << " points";
-          this->Error = message.str();
-          return false;
-        }
-      }
-      return true;
-    };
+    { return this->CheckIds(pointCount, size, ids); };
     auto add = [&](vtkIdType a, vtkIdType b, vtkIdType c)
     {
       leaf.Triangles.emplace_back(static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b),
