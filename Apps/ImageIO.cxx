@@ -13,6 +13,7 @@
 #include <vtkUnsignedCharArray.h>
 #include <vtkXMLImageDataReader.h>
 #include <vtkXMLImageDataWriter.h>
+#include <vtkXMLWriter.h>
 
 #include <png.h>
 
@@ -20,7 +21,6 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <fstream>
 #include <unistd.h>
 #include <vector>
@@ -41,21 +41,27 @@ std::string TemporaryBeside(const std::string& path, const char* extension)
     std::to_string(::getpid()) + extension;
 }
 
-// Runs writer (its file name set to temporary) and renames temporary to path.
-void WriteThenRename(vtkImageWriter* pngWriter, vtkXMLImageDataWriter* xmlWriter,
-  const std::string& temporary, const std::string& path)
+bool Written(vtkImageWriter* writer)
 {
-  int errorCode = 1;
-  if (pngWriter)
-  {
-    pngWriter->Write();
-    errorCode = static_cast<int>(pngWriter->GetErrorCode());
-  }
-  else
-  {
-    errorCode = xmlWriter->Write() ? static_cast<int>(xmlWriter->GetErrorCode()) : 1;
-  }
-  if (errorCode != 0 || std::rename(temporary.c_str(), path.c_str()) != 0)
+  writer->Write();
+  return writer->GetErrorCode() == 0;
+}
+
+bool Written(vtkXMLWriter* writer)
+{
+  return writer->Write() != 0 && writer->GetErrorCode() == 0;
+}
+
+// Writes image with a Writer to a temporary file beside path, then renames it to path: a
+// failure leaves no file, partial or not.
+template <class Writer>
+void WriteAtomically(vtkImageData* image, const std::string& path, const char* extension)
+{
+  const std::string temporary = TemporaryBeside(path, extension);
+  vtkNew<Writer> writer;
+  writer->SetInputData(image);
+  writer->SetFileName(temporary.c_str());
+  if (!Written(writer) || std::rename(temporary.c_str(), path.c_str()) != 0)
   {
     std::remove(temporary.c_str());
     throw RunError("cannot write '" + path + "'");
@@ -159,11 +165,7 @@ void WritePng(vtkImageData* image, const std::string& path)
   {
     throw UsageError("a PNG file name must end in .png: '" + path + "'");
   }
-  const std::string temporary = TemporaryBeside(path, ".png");
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetInputData(image);
-  writer->SetFileName(temporary.c_str());
-  WriteThenRename(writer, nullptr, temporary, path);
+  WriteAtomically<vtkPNGWriter>(image, path, ".png");
 }
 
 void WriteImage(vtkImageData* frame, const std::string& path)
@@ -177,11 +179,7 @@ void WriteImage(vtkImageData* frame, const std::string& path)
   {
     throw UsageError("the output must end in .png or .vti: '" + path + "'");
   }
-  const std::string temporary = TemporaryBeside(path, ".vti");
-  vtkNew<vtkXMLImageDataWriter> writer;
-  writer->SetInputData(frame);
-  writer->SetFileName(temporary.c_str());
-  WriteThenRename(nullptr, writer, temporary, path);
+  WriteAtomically<vtkXMLImageDataWriter>(frame, path, ".vti");
 }
 
 vtkSmartPointer<vtkImageData> ReadImage(const std::string& path)
@@ -201,12 +199,9 @@ vtkSmartPointer<vtkImageData> ReadImage(const std::string& path)
 
 vtkSmartPointer<vtkImageData> ReadForComparison(const std::string& path)
 {
-  RequireReadable(path);
   if (HasExtension(path, ".vti"))
-    return ToGrey8(ReadVti(path));
-  if (!HasExtension(path, ".png"))
-    throw UsageError("images must end in .png or .vti: '" + path + "'");
-  vtkSmartPointer<vtkImageData> image = ReadPng(path);
+    return ToGrey8(ReadVtiForComparison(path));
+  vtkSmartPointer<vtkImageData> image = ReadImage(path); // a PNG, or the extension's error
   vtkDataArray* scalars = image->GetPointData()->GetScalars();
   if (scalars->GetDataType() != VTK_UNSIGNED_CHAR)
     throw RunError("'" + path + "' is not an 8-bit PNG (compare's grey levels are 0..255)");

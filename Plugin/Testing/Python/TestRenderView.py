@@ -28,6 +28,16 @@ def check(condition, message):
         failures.append(message)
 
 
+def screenshot(path):
+    """Saves the view at 400 x 300 to path and returns its RGB pixels, rows bottom up."""
+    SaveScreenshot(path, view, ImageResolution=[400, 300], TransparentBackground=0)
+    reader = vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    pixels = vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars())
+    return pixels.reshape(300, 400, -1)[:, :, :3]
+
+
 view = CreateView("RenderView")
 view.ViewSize = [400, 300]
 view.OrientationAxesVisibility = 0
@@ -57,11 +67,7 @@ view.CameraViewAngle = 30
 Render(view)
 
 shot = os.path.join(outdir, "RenderViewScanlineSurface.png")
-SaveScreenshot(shot, view, ImageResolution=[400, 300], TransparentBackground=0)
-reader = vtkPNGReader()
-reader.SetFileName(shot)
-reader.Update()
-rgb = vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars()).reshape(300, 400, -1)[:, :, :3]
+rgb = screenshot(shot)
 rgb = rgb.astype(int)
 grey = (rgb[:, :, 0] == rgb[:, :, 1]) & (rgb[:, :, 1] == rgb[:, :, 2]) & (rgb[:, :, 0] > 20)
 orange = (rgb[:, :, 0] > rgb[:, :, 2] + 60)
@@ -72,11 +78,7 @@ check(orange.sum() > 500, "the GPU cone is drawn (%d pixels)" % orange.sum())
 Hide(sphere, view)
 Render(view)
 alone = os.path.join(outdir, "RenderViewConeAlone.png")
-SaveScreenshot(alone, view, ImageResolution=[400, 300], TransparentBackground=0)
-reader.SetFileName(alone)
-reader.Modified()
-reader.Update()
-rgb2 = vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars()).reshape(300, 400, -1)[:, :, :3]
+rgb2 = screenshot(alone)
 orange_alone = (rgb2[:, :, 0].astype(int) > rgb2[:, :, 2].astype(int) + 60)
 check(orange.sum() < orange_alone.sum(), "the sphere hides part of the cone (%d < %d pixels)"
       % (orange.sum(), orange_alone.sum()))
@@ -86,22 +88,14 @@ Show(sphere, view)
 display.ScanlineShadingMode = "Phong"
 Render(view)
 phong = os.path.join(outdir, "RenderViewPhong.png")
-SaveScreenshot(phong, view, ImageResolution=[400, 300], TransparentBackground=0)
-reader.SetFileName(phong)
-reader.Modified()
-reader.Update()
-rgb3 = vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars()).reshape(300, 400, -1)[:, :, :3]
+rgb3 = screenshot(phong)
 check(np.any(rgb3 != rgb), "Phong and Gouraud differ in the view")
 
 # Opacity is ignored, as documented: the sphere stays opaque and drawn (below 1 it went to the
 # translucent passes and came out striped or vanished).
 display.Opacity = 0.5
 translucent = os.path.join(outdir, "RenderViewScanlineSurface-opacity.png")
-SaveScreenshot(translucent, view, ImageResolution=[400, 300], TransparentBackground=0)
-reader.SetFileName(translucent)
-reader.Modified()
-reader.Update()
-rgb4 = vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars()).reshape(300, 400, -1)[:, :, :3]
+rgb4 = screenshot(translucent)
 check(np.array_equal(rgb4, rgb3), "Opacity 0.5 draws the Phong image unchanged")
 display.Opacity = 1.0
 
