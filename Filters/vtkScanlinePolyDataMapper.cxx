@@ -8,8 +8,7 @@
 #include <vtkBoundingBox.h>
 #include <vtkCamera.h>
 #include <vtkCommand.h>
-#include <vtkCompositeDataIterator.h>
-#include <vtkCompositeDataSet.h>
+#include <vtkCompositeDataDisplayAttributes.h>
 #include <vtkImageData.h>
 #include <vtkInformation.h>
 #include <vtkMath.h>
@@ -59,36 +58,37 @@ int vtkScanlinePolyDataMapper::FillInputPortInformation(int, vtkInformation* inf
   return 1;
 }
 
+void vtkScanlinePolyDataMapper::SetCompositeDataDisplayAttributes(
+  vtkCompositeDataDisplayAttributes* attributes)
+{
+  if (this->CompositeAttributes != attributes)
+  {
+    this->CompositeAttributes = attributes;
+    this->Modified();
+  }
+}
+
+vtkCompositeDataDisplayAttributes* vtkScanlinePolyDataMapper::GetCompositeDataDisplayAttributes()
+{
+  return this->CompositeAttributes;
+}
+
 void vtkScanlinePolyDataMapper::ComputeBounds()
 {
-  // vtkPolyDataMapper only knows vtkPolyData; composite input is bounded leaf by leaf.
+  // vtkPolyDataMapper only knows vtkPolyData; composite input is bounded by its visible leaves.
   vtkMath::UninitializeBounds(this->Bounds);
-  vtkDataObject* input = this->GetInputDataObject(0, 0);
-  if (auto* polyData = vtkPolyData::SafeDownCast(input))
-  {
-    if (polyData->GetNumberOfPoints() > 0)
-    {
-      polyData->GetCellsBounds(this->Bounds);
-    }
-    return;
-  }
-  auto* composite = vtkCompositeDataSet::SafeDownCast(input);
-  if (!composite)
-  {
-    return;
-  }
   vtkBoundingBox box;
-  auto it = vtkSmartPointer<vtkCompositeDataIterator>::Take(composite->NewIterator());
-  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-  {
-    auto* leaf = vtkPolyData::SafeDownCast(it->GetCurrentDataObject());
-    if (leaf && leaf->GetNumberOfPoints() > 0)
+  scanshade::ForEachVisibleLeaf(this->GetInputDataObject(0, 0), this->CompositeAttributes,
+    [&box](vtkPolyData* leaf)
     {
-      double bounds[6];
-      leaf->GetCellsBounds(bounds);
-      box.AddBounds(bounds);
-    }
-  }
+      if (leaf->GetNumberOfPoints() > 0)
+      {
+        double bounds[6];
+        leaf->GetCellsBounds(bounds);
+        box.AddBounds(bounds);
+      }
+      return true;
+    });
   if (box.IsValid())
   {
     box.GetBounds(this->Bounds);
@@ -134,7 +134,8 @@ bool vtkScanlinePolyDataMapper::Render(vtkRenderer* renderer, vtkActor* actor, c
   const scanshade::MeshRequest request =
     scanshade::MakeMeshRequest(mode, this->NormalsSource, this->FeatureAngle, this->Splitting,
       this->RegionArrayName, this->BumpMap, true, this->BumpArrayName, this->BumpScale);
-  if (!this->Bridge->UpdateMesh(this->GetInputDataObject(0, 0), request, error))
+  if (!this->Bridge->UpdateMesh(
+        this->GetInputDataObject(0, 0), request, error, this->CompositeAttributes))
   {
     vtkErrorMacro(<< error);
     return false;
@@ -227,6 +228,9 @@ void vtkScanlinePolyDataMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ClampIntensity: " << this->ClampIntensity << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "DrawInWindow: " << this->DrawInWindow << "\n";
+  os << indent
+     << "CompositeDataDisplayAttributes: " << (this->CompositeAttributes ? "set" : "(none)")
+     << "\n";
   os << indent << "BumpMap: " << (this->BumpMap ? "set" : "(none)") << "\n";
   os << indent << "BumpScale: " << this->BumpScale << "\n";
   os << indent << "BumpArrayName: " << (this->BumpArrayName ? this->BumpArrayName : "(none)")

@@ -16,7 +16,9 @@
  * other actors (vtkScanlineDepthCompositor).
  *
  * The input may be a vtkPolyData or a composite dataset of them (ParaView hands mappers a
- * vtkMultiBlockDataSet). Scalars are not coloured: the image is monochrome.
+ * vtkMultiBlockDataSet); block visibilities in a vtkCompositeDataDisplayAttributes hide blocks
+ * as in vtkCompositePolyDataMapper2 (block colours and opacities do not apply). Scalars are not
+ * coloured: the image is monochrome.
  */
 #ifndef vtkScanlinePolyDataMapper_h
 #define vtkScanlinePolyDataMapper_h
@@ -28,6 +30,7 @@
 #include <memory> // For std::unique_ptr
 #include <string> // For std::string
 
+class vtkCompositeDataDisplayAttributes;
 class vtkImageData;
 class vtkScanlineDepthCompositor;
 namespace scanshade
@@ -103,6 +106,15 @@ public:
   ///@}
 
   ///@{
+  /// Block visibilities of a composite input, as vtkCompositePolyDataMapper2 takes them (the
+  /// blocks are keyed by their data objects; a hidden block hides its subtree unless a block
+  /// below has a visibility of its own). Default none: every block is drawn. The mesh is
+  /// extracted again when the attributes are modified.
+  void SetCompositeDataDisplayAttributes(vtkCompositeDataDisplayAttributes* attributes);
+  vtkCompositeDataDisplayAttributes* GetCompositeDataDisplayAttributes();
+  ///@}
+
+  ///@{
   /// Draw the image into a live window in RenderPiece (default on). Off: RenderPiece only
   /// renders the image, which GetOutputImage() returns.
   vtkSetMacro(DrawInWindow, bool);
@@ -150,6 +162,7 @@ private:
   vtkImageData* Image;
   vtkSmartPointer<vtkScanlineDepthCompositor> Compositor;
   vtkSmartPointer<vtkImageData> BumpMap;
+  vtkSmartPointer<vtkCompositeDataDisplayAttributes> CompositeAttributes;
 };
 
 #endif

@@ -8,9 +8,12 @@
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
+#include <vtkCompositeDataDisplayAttributes.h>
 #include <vtkCompositeDataIterator.h>
 #include <vtkCompositeDataSet.h>
 #include <vtkDataArray.h>
+#include <vtkDataObjectTree.h>
+#include <vtkDataObjectTreeRange.h>
 #include <vtkFloatArray.h>
 #include <vtkIdList.h>
 #include <vtkImageData.h>
@@ -635,11 +638,59 @@ vtkMTimeType InputTime(vtkDataObject* input)
 
 } // namespace
 
-bool RenderBridge::UpdateMesh(vtkDataObject* input, const MeshRequest& request, std::string& error)
+bool ForEachVisibleLeaf(vtkDataObject* input, vtkCompositeDataDisplayAttributes* blocks,
+  const std::function<bool(vtkPolyData*)>& visit)
+{
+  // Depth first, children in order: the order of vtkCompositeDataIterator's leaves, which keeps
+  // the triangles' order (and so which of two coincident triangles wins) as it was.
+  std::function<bool(vtkDataObject*, bool)> walk = [&](vtkDataObject* node, bool visible)
+  {
+    if (!node)
+    {
+      return true;
+    }
+    if (blocks && blocks->HasBlockVisibility(node))
+    {
+      visible = blocks->GetBlockVisibility(node);
+    }
+    if (auto* tree = vtkDataObjectTree::SafeDownCast(node))
+    {
+      for (vtkDataObject* child : vtk::Range(tree, vtk::DataObjectTreeOptions::None))
+      {
+        if (!walk(child, visible))
+        {
+          return false;
+        }
+      }
+      return true;
+    }
+    if (auto* composite = vtkCompositeDataSet::SafeDownCast(node))
+    {
+      // Not a tree (AMR): its leaves, under this node's visibility alone.
+      auto it = vtkSmartPointer<vtkCompositeDataIterator>::Take(composite->NewIterator());
+      for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+      {
+        if (!walk(it->GetCurrentDataObject(), visible))
+        {
+          return false;
+        }
+      }
+      return true;
+    }
+    auto* leaf = vtkPolyData::SafeDownCast(node);
+    return !leaf || !visible || visit(leaf);
+  };
+  return walk(input, true);
+}
+
+bool RenderBridge::UpdateMesh(vtkDataObject* input, const MeshRequest& request, std::string& error,
+  vtkCompositeDataDisplayAttributes* blocks)
 {
   const vtkMTimeType inputTime = InputTime(input);
+  const vtkMTimeType blocksTime = blocks ? blocks->GetMTime() : 0;
   if (this->MeshValid && input == this->MeshInput && input && inputTime == this->MeshInputTime &&
-    request == this->MeshRequested)
+    request == this->MeshRequested && blocks == this->MeshBlocks &&
+    blocksTime == this->MeshBlocksTime)
   {
     return true;
   }
@@ -648,6 +699,8 @@ bool RenderBridge::UpdateMesh(vtkDataObject* input, const MeshRequest& request, 
   this->MeshInput = input;
   this->MeshInputTime = inputTime;
   this->MeshRequested = request;
+  this->MeshBlocks = blocks;
+  this->MeshBlocksTime = blocksTime;
   // Checked whatever the mode and input, so that every path agrees; the renderer and
   // vtkBumpNormals take the scale as a float.
   const bool bump = request.BumpImage || !request.BumpArray.empty();
@@ -658,20 +711,10 @@ bool RenderBridge::UpdateMesh(vtkDataObject* input, const MeshRequest& request, 
   }
   PolyDataExtractor extractor(request, this->Mesh, error);
   bool ok = true;
-  if (auto* polyData = vtkPolyData::SafeDownCast(input))
+  if (vtkPolyData::SafeDownCast(input) || vtkCompositeDataSet::SafeDownCast(input))
   {
-    ok = extractor.Append(polyData);
-  }
-  else if (auto* composite = vtkCompositeDataSet::SafeDownCast(input))
-  {
-    auto it = vtkSmartPointer<vtkCompositeDataIterator>::Take(composite->NewIterator());
-    for (it->InitTraversal(); ok && !it->IsDoneWithTraversal(); it->GoToNextItem())
-    {
-      if (auto* leaf = vtkPolyData::SafeDownCast(it->GetCurrentDataObject()))
-      {
-        ok = extractor.Append(leaf);
-      }
-    }
+    ok = ForEachVisibleLeaf(
+      input, blocks, [&extractor](vtkPolyData* leaf) { return extractor.Append(leaf); });
   }
   else if (input)
   {

@@ -20,6 +20,7 @@
 
 class vtkActor;
 class vtkCamera;
+class vtkCompositeDataDisplayAttributes;
 class vtkDataObject;
 class vtkImageData;
 class vtkLightCollection;
@@ -122,6 +123,14 @@ MeshRequest MakeMeshRequest(ShadingMode mode, int normalsSource, double featureA
   bool splitting, const char* regionArray, vtkImageData* bumpImage, bool perPixelBump,
   const char* bumpArray, double bumpScale);
 
+/// Calls visit on input when it is a vtkPolyData, else on each vtkPolyData leaf of a composite
+/// input in the order vtkCompositeDataIterator visits them, leaving out the blocks that blocks
+/// (may be null) hides as vtkCompositePolyDataMapper2 does: a block's visibility holds for its
+/// whole subtree unless a block below has one of its own. Stops, returning false, at the first
+/// visit that returns false.
+bool ForEachVisibleLeaf(vtkDataObject* input, vtkCompositeDataDisplayAttributes* blocks,
+  const std::function<bool(vtkPolyData*)>& visit);
+
 /// Setup, binning, rasterization and shading milliseconds of a render, in that order.
 void GetStageMilliseconds(const RenderStats& stats, double milliseconds[4]);
 
@@ -134,8 +143,10 @@ public:
   /// unchanged. On bad input (non-finite coordinates, cells referencing missing points, a
   /// normals or bump array of the wrong size, a bump source with a non-finite BumpScale) returns
   /// false with a one-line reason and leaves the mesh empty; the input is validated before any
-  /// filter reads it. A leaf without triangles needs no texture coordinates.
-  bool UpdateMesh(vtkDataObject* input, const MeshRequest& request, std::string& error);
+  /// filter reads it. A leaf without triangles needs no texture coordinates. Blocks hidden by
+  /// blocks (may be null) are left out (see ForEachVisibleLeaf).
+  bool UpdateMesh(vtkDataObject* input, const MeshRequest& request, std::string& error,
+    vtkCompositeDataDisplayAttributes* blocks = nullptr);
   const TriangleMesh& GetMesh() const { return this->Mesh; }
   /// The height map for per-pixel bump mapping, or null.
   const HeightMap* GetHeightMap() const { return this->Height.IsValid() ? &this->Height : nullptr; }
@@ -159,6 +170,8 @@ private:
   const vtkDataObject* MeshInput = nullptr;
   vtkMTimeType MeshInputTime = 0;
   MeshRequest MeshRequested;
+  const vtkCompositeDataDisplayAttributes* MeshBlocks = nullptr;
+  vtkMTimeType MeshBlocksTime = 0;
   bool MeshValid = false;
   Renderer Core;
   FrameBuffer Frame;

@@ -11,6 +11,7 @@
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
+#include <vtkCompositeDataDisplayAttributes.h>
 #include <vtkCubeSource.h>
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
@@ -197,6 +198,51 @@ int main(int argc, char* argv[])
     const double* expected = sphere->GetOutput()->GetBounds();
     for (int k = 0; k < 6; ++k)
       CHECK(bounds[k] == expected[k]);
+
+    // Block visibility, as vtkCompositePolyDataMapper2 takes it (ParaView's Blocks panel): a
+    // sphere at the root level and one moved right inside a nested multiblock.
+    vtkNew<vtkSphereSource> right;
+    right->SetThetaResolution(48);
+    right->SetPhiResolution(48);
+    right->SetCenter(0.9, 0.0, 0.0);
+    right->SetRadius(0.3);
+    right->Update();
+    vtkNew<vtkMultiBlockDataSet> nested;
+    nested->SetBlock(0, right->GetOutput());
+    blocks->SetBlock(1, nested);
+    blocks->Modified();
+    vtkNew<vtkImageData> onlyLeft, onlyRight;
+    {
+      // The references: each sphere alone.
+      vtkNew<vtkScanlinePolyDataMapper> single;
+      single->SetImageSize(200, 150);
+      actor->SetMapper(single);
+      single->SetInputDataObject(sphere->GetOutput());
+      onlyLeft->DeepCopy(single->RenderImage(renderer, actor));
+      single->SetInputDataObject(right->GetOutput());
+      onlyRight->DeepCopy(single->RenderImage(renderer, actor));
+      actor->SetMapper(compositeMapper);
+    }
+    int both, leftCount, rightCount;
+    MaskCentroidX(compositeMapper->RenderImage(renderer, actor), &both);
+    MaskCentroidX(onlyLeft, &leftCount);
+    MaskCentroidX(onlyRight, &rightCount);
+    CHECK(leftCount > 1000 && rightCount > 500 && both == leftCount + rightCount); // apart
+    vtkNew<vtkCompositeDataDisplayAttributes> attributes;
+    compositeMapper->SetCompositeDataDisplayAttributes(attributes);
+    attributes->SetBlockVisibility(nested, false); // hides its subtree
+    CHECK(SameArrays(compositeMapper->RenderImage(renderer, actor), onlyLeft));
+    bounds = compositeMapper->GetBounds();
+    for (int k = 0; k < 6; ++k)
+      CHECK(bounds[k] == expected[k]);             // the hidden block is not bounded
+    attributes->SetBlockVisibility(blocks, false); // the root hidden, one leaf shown again
+    attributes->SetBlockVisibility(right->GetOutput(), true);
+    CHECK(SameArrays(compositeMapper->RenderImage(renderer, actor), onlyRight));
+    attributes->RemoveBlockVisibilities(); // a modified attributes object is read again
+    int shownAgain;
+    MaskCentroidX(compositeMapper->RenderImage(renderer, actor), &shownAgain);
+    CHECK(shownAgain == both);
+    actor->SetMapper(mapper);
   }
   else
   {

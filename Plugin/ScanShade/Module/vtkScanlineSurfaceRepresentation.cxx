@@ -2,7 +2,11 @@
 
 #include "vtkScanlinePolyDataMapper.h"
 
+#include <vtkDataObject.h>
+#include <vtkInformation.h>
 #include <vtkObjectFactory.h>
+#include <vtkPVRenderView.h>
+#include <vtkPVView.h>
 #include <vtkProperty.h>
 
 vtkStandardNewMacro(vtkScanlineSurfaceRepresentation);
@@ -25,6 +29,41 @@ vtkScanlineSurfaceRepresentation::vtkScanlineSurfaceRepresentation()
   this->LODMapper = vtkScanlinePolyDataMapper::New();
   this->SetupDefaults();
   this->Property->SetInterpolation(this->ShadingMode);
+  Scanline(this->Mapper)->SetCompositeDataDisplayAttributes(this->Blocks);
+  Scanline(this->LODMapper)->SetCompositeDataDisplayAttributes(this->BlocksLOD);
+}
+
+int vtkScanlineSurfaceRepresentation::ProcessViewRequest(
+  vtkInformationRequestKey* request_type, vtkInformation* inInfo, vtkInformation* outInfo)
+{
+  // Read before the superclass clears it in REQUEST_RENDER.
+  const bool selectorsChanged = this->BlockAttrChanged;
+  if (!this->Superclass::ProcessViewRequest(request_type, inInfo, outInfo))
+  {
+    return 0;
+  }
+  if (request_type != vtkPVView::REQUEST_RENDER())
+  {
+    return 1;
+  }
+  // As the superclass fills a composite mapper's attributes: the blocks are keyed by data
+  // object, so the delivered data's are mapped again whenever it changes.
+  vtkDataObject* data = vtkPVView::GetDeliveredPiece(inInfo, this);
+  if (data && (selectorsChanged || this->BlocksTime < data->GetMTime()))
+  {
+    this->PopulateBlockAttributes(this->Blocks, data);
+    this->BlocksTime.Modified();
+    this->BlocksLODStale = true;
+  }
+  vtkDataObject* dataLOD = vtkPVView::GetDeliveredPieceLOD(inInfo, this);
+  if (dataLOD && inInfo->Has(vtkPVRenderView::USE_LOD()) &&
+    (this->BlocksLODStale || this->BlocksLODTime < dataLOD->GetMTime()))
+  {
+    this->PopulateBlockAttributes(this->BlocksLOD, dataLOD);
+    this->BlocksLODTime.Modified();
+    this->BlocksLODStale = false;
+  }
+  return 1;
 }
 
 void vtkScanlineSurfaceRepresentation::SetShadingMode(int mode)

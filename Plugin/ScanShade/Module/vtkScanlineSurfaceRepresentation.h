@@ -17,8 +17,10 @@
 #ifndef vtkScanlineSurfaceRepresentation_h
 #define vtkScanlineSurfaceRepresentation_h
 
-#include "ScanShadeParaViewModule.h" // For export macro
+#include "ScanShadeParaViewModule.h"           // For export macro
+#include "vtkCompositeDataDisplayAttributes.h" // For vtkNew
 #include "vtkGeometryRepresentationWithFaces.h"
+#include "vtkNew.h" // For vtkNew
 
 class SCANSHADEPARAVIEW_EXPORT vtkScanlineSurfaceRepresentation
   : public vtkGeometryRepresentationWithFaces
@@ -58,11 +60,23 @@ public:
   /// Milliseconds of the last full-resolution CPU render (0 before the first).
   double GetLastRenderMilliseconds();
 
+  /// The superclass's, then the block visibilities (Properties > Blocks, BlockSelectors) for
+  /// our mappers: the superclass hands them only to a vtkCompositePolyDataMapper2.
+  int ProcessViewRequest(vtkInformationRequestKey* request_type, vtkInformation* inInfo,
+    vtkInformation* outInfo) override;
+
 protected:
   vtkScanlineSurfaceRepresentation();
   ~vtkScanlineSurfaceRepresentation() override = default;
 
   int ShadingMode;
+  // Each mapper's block visibilities, filled from BlockSelectors when they or the delivered
+  // data change.
+  vtkNew<vtkCompositeDataDisplayAttributes> Blocks;
+  vtkNew<vtkCompositeDataDisplayAttributes> BlocksLOD;
+  vtkTimeStamp BlocksTime;
+  vtkTimeStamp BlocksLODTime;
+  bool BlocksLODStale = true;
 
 private:
   vtkScanlineSurfaceRepresentation(const vtkScanlineSurfaceRepresentation&) = delete;

@@ -108,6 +108,47 @@ selected = cone.GetSelectionInput(0)
 check(selected is not None, "surface selection in a view with a Scanline Surface")
 ClearSelection(cone)
 
+# Block visibility (Properties > Blocks, BlockSelectors): a hidden block is not drawn. Until
+# the representation handed the visibilities to its mapper, every block was drawn.
+Hide(sphere, view)
+Hide(cone, view)
+left = Sphere(registrationName="Left", Center=[-0.6, 0, 0], Radius=0.4, ThetaResolution=24, PhiResolution=24)
+right = Sphere(registrationName="Right", Center=[0.6, 0, 0], Radius=0.4, ThetaResolution=24, PhiResolution=24)
+group = GroupDatasets(Input=[left, right])
+group_display = Show(group, view)
+ColorBy(group_display, ("POINTS", None))
+group_display.SetRepresentationType("Scanline Surface")
+view.CameraPosition = [0, 0, 4]
+view.CameraFocalPoint = [0, 0, 0]
+view.CameraViewUp = [0, 1, 0]
+Render(view)
+
+
+def sphere_pixels(rgb):
+    """Grey (CPU-shaded) pixels in the left and the right half of a screenshot."""
+    rgb = rgb.astype(int)
+    grey = (rgb[:, :, 0] == rgb[:, :, 1]) & (rgb[:, :, 1] == rgb[:, :, 2]) & (rgb[:, :, 0] > 20)
+    return grey[:, :200].sum(), grey[:, 200:].sum()
+
+
+both = sphere_pixels(screenshot(os.path.join(outdir, "RenderViewBlocks.png")))
+check(both[0] > 2000 and both[1] > 2000, "both blocks drawn (%d, %d pixels)" % both)
+group_display.BlockSelectors = ["/Root/Left"]  # blocks are named after the inputs
+hidden = screenshot(os.path.join(outdir, "RenderViewBlocksHidden.png"))
+check(sphere_pixels(hidden) == (both[0], 0),
+      "the hidden block is not drawn (%d, %d pixels)" % sphere_pixels(hidden))
+Hide(group, view)
+alone_display = Show(left, view)
+ColorBy(alone_display, ("POINTS", None))
+alone_display.SetRepresentationType("Scanline Surface")
+alone = screenshot(os.path.join(outdir, "RenderViewBlocksAlone.png"))
+check(np.array_equal(hidden, alone), "the visible block is drawn as the dataset alone is")
+Hide(left, view)
+Show(group, view)
+group_display.BlockSelectors = ["/Root"]
+check(sphere_pixels(screenshot(os.path.join(outdir, "RenderViewBlocksShown.png"))) == both,
+      "the block shown again is drawn again")
+
 if os.environ.get("SCANSHADE_REGENERATE_BASELINES"):
     shutil.copyfile(shot, baseline)
     print("baseline regenerated: " + baseline)
