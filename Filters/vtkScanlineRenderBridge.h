@@ -110,7 +110,7 @@ ShadingMode ShadingModeFromVTK(int interpolation);
 
 /// What vtkScanlinePolyDataMapper renders for an actor in a renderer into an image of size[0] x
 /// size[1]: the camera, lights, material and the actor's matrix into scene (its mesh and bump
-/// map are the caller's), the mode, background, two-sided lighting and back-face culling into
+/// map are the caller's), the mode, background, two-sided lighting and face culling into
 /// settings (interpolation and clamping stay as they are). False with the reason in error where
 /// a light is unusable.
 bool ConvertActor(vtkRenderer* renderer, vtkActor* actor, const AttenuationOverride& attenuation,

@@ -1098,8 +1098,8 @@ SCANSHADE_ALWAYS_INLINE SCANSHADE_AVX512_TARGET __m256i FloorsOf8(__m512d x)
 // left is mostly the gathers' wait for the records and the bins' pushes.
 template <class RasterRecord>
 SCANSHADE_AVX512_TARGET void BinTriangleOctet(const glm::u32vec3* triangles,
-  const RasterRecord* vertices, int width, int height, bool cull, bool deferBackFaces,
-  unsigned bandShift, BinnedOctet& out)
+  const RasterRecord* vertices, int width, int height, bool cullBack, bool cullFront,
+  bool deferBackFaces, unsigned bandShift, BinnedOctet& out)
 {
   static_assert(sizeof(RasterRecord) == 24 && offsetof(RasterRecord, Window) == 0 &&
       offsetof(RasterRecord, Key) == 16 && offsetof(RasterRecord, Outcode) == 20,
@@ -1145,7 +1145,7 @@ SCANSHADE_AVX512_TARGET void BinTriangleOctet(const glm::u32vec3* triangles,
   __mmask8 kept =
     _mm256_mask_cmplt_epi32_mask(_mm256_cmplt_epi32_mask(rowBegin, rowEnd), columnBegin, columnEnd);
   const __m512d zero = _mm512_setzero_pd();
-  if (cull)
+  if (cullBack || cullFront)
   {
     __m512d area2 = zero;
     for (int c = 0; c < 3; ++c)
@@ -1154,7 +1154,14 @@ SCANSHADE_AVX512_TARGET void BinTriangleOctet(const glm::u32vec3* triangles,
       area2 =
         _mm512_add_pd(area2, _mm512_sub_pd(_mm512_mul_pd(x[c], y[n]), _mm512_mul_pd(x[n], y[c])));
     }
-    kept &= _mm512_cmp_pd_mask(area2, zero, _CMP_GT_OQ);
+    if (cullBack)
+    {
+      kept &= _mm512_cmp_pd_mask(area2, zero, _CMP_GT_OQ);
+    }
+    if (cullFront)
+    {
+      kept &= _mm512_cmp_pd_mask(area2, zero, _CMP_LT_OQ);
+    }
   }
   _mm256_store_si256(
     reinterpret_cast<__m256i*>(out.BandFirst), _mm256_srli_epi32(rowBegin, bandShift));
@@ -1281,7 +1288,8 @@ void Renderer::BinTriangles(const Frame& f, std::size_t chunkBegin, std::size_t 
   const int width = f.Settings->Width;
   const int height = f.Settings->Height;
   const bool deferBackFaces = !f.Settings->DrawHiddenBackFaces;
-  const bool cull = f.Settings->BackfaceCulling;
+  const bool cullBack = f.Settings->BackfaceCulling;
+  const bool cullFront = f.Settings->FrontfaceCulling;
   const unsigned bandShift = unsigned(f.BandShift);
   // Locals, not members read through this: the bins' push_back could alias them, so the
   // compiler would reload each of them for every triangle.
@@ -1375,7 +1383,7 @@ void Renderer::BinTriangles(const Frame& f, std::size_t chunkBegin, std::size_t 
       const int columnBegin = FirstCentreAtOrAfter(low.x, 0, width);
       const int columnEnd = FirstCentreAtOrAfter(high.x, 0, width);
 #endif
-      if (cull)
+      if (cullBack || cullFront)
       {
         double area2 = 0.0; // shoelace: positive when counter-clockwise (front facing)
         for (int k = 0; k < corners; ++k)
@@ -1383,7 +1391,8 @@ void Renderer::BinTriangles(const Frame& f, std::size_t chunkBegin, std::size_t 
           const glm::dvec2& next = window[k + 1 < corners ? k + 1 : 0];
           area2 += window[k].x * next.y - next.x * window[k].y;
         }
-        if (!(area2 > 0.0))
+        // A zero (or NaN) area faces neither way and is culled either way: it covers nothing.
+        if ((cullBack && !(area2 > 0.0)) || (cullFront && !(area2 < 0.0)))
         {
           return;
         }
@@ -1430,8 +1439,8 @@ void Renderer::BinTriangles(const Frame& f, std::size_t chunkBegin, std::size_t 
         inOctet = f.Avx512Scan && t + 8 <= last;
         if (inOctet)
         {
-          BinTriangleOctet(
-            triangles + t, vertices, width, height, cull, deferBackFaces, bandShift, octet);
+          BinTriangleOctet(triangles + t, vertices, width, height, cullBack, cullFront,
+            deferBackFaces, bandShift, octet);
         }
       }
       if (inOctet)

@@ -79,6 +79,9 @@ struct RenderSettings
   float Background = 0.0f;
   bool TwoSidedLighting = true; // VTK's default: back-facing triangles are lit from behind
   bool BackfaceCulling = false;
+  /// Drops the triangles that face the camera (OpenGL's GL_FRONT culling, vtkProperty's
+  /// FrontfaceCulling), as BackfaceCulling drops those that face away; both drop everything.
+  bool FrontfaceCulling = false;
   /// Called on the thread that called Render with the fraction done (0..1], increasing, e.g. to
   /// move a progress bar: 1 when the frame is done, and 0.2 and 0.3 after set-up and binning
   /// when the calling thread takes part in the frame's parallel For (as with one thread); may be

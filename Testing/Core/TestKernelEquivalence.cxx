@@ -225,8 +225,9 @@ int main()
       scene.Bump = trial % 7 == 5 ? &bumps : nullptr;
       settings.TwoSidedLighting = trial % 11 != 6;
       // Binning's three ways with a face wound clockwise: deferred (the default), culled, or
-      // drawn in input order.
+      // drawn in input order; and the faces wound counter-clockwise culled instead.
       settings.BackfaceCulling = trial % 13 == 7;
+      settings.FrontfaceCulling = trial % 19 == 8;
       settings.DrawHiddenBackFaces = trial % 17 == 3;
       // Every sixth soup turned, stretched and moved by the actor, every twelfth so far towards
       // the eye that some corners are in front of the near plane (clipped): the vertex stage's
@@ -418,7 +419,11 @@ int main()
           mesh.Normals.push_back(strange ? oddNormals[std::size_t(i) % oddNormals.size()]
                                          : glm::vec3(0.1f * float(k), 0.2f, 1.0f));
         }
-        mesh.Triangles.emplace_back(first, first + 1, first + 2);
+        // Wound clockwise where front faces are culled (trial 2), so that they are drawn.
+        if (trial == 2)
+          mesh.Triangles.emplace_back(first, first + 2, first + 1);
+        else
+          mesh.Triangles.emplace_back(first, first + 1, first + 2);
       }
       Scene scene;
       scene.Mesh = &mesh;
@@ -443,6 +448,7 @@ int main()
       settings.Height = 40;
       settings.Mode = trial == 3 ? ShadingMode::Gouraud : ShadingMode::Phong;
       settings.BackfaceCulling = trial == 1; // binning's culling on odd windows too
+      settings.FrontfaceCulling = trial == 2;
       FrameBuffer chosen;
       CompareWithPortable(scene, settings, chosen);
       CHECK(std::count(chosen.Mask.begin(), chosen.Mask.end(), 1) > (trial == 1 ? 150 : 400));

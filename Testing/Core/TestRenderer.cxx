@@ -354,6 +354,64 @@ int main()
     settings.Height = 120;
   }
 
+  // Face culling, as OpenGL's GL_BACK and GL_FRONT: a closed sphere with its back faces culled
+  // shows its near side; with its front faces culled, its far side (farther at every pixel)
+  // over the same silhouette; with both, nothing. An open wall facing the camera is culled by
+  // front-face culling alone, and one facing away is drawn with it as without any culling.
+  {
+    const TriangleMesh ball = coretest::UvSphere(24, 48);
+    Scene s = scene;
+    s.Mesh = &ball;
+    s.View = LookAt({ 0.4, 3.0, 2.5 }, { 0, 0, 0 }, 30.0, 4.0 / 3.0, 0.5, 50.0);
+    settings.Mode = ShadingMode::Phong;
+    auto render = [&](const Scene& in, bool back, bool front)
+    {
+      settings.BackfaceCulling = back;
+      settings.FrontfaceCulling = front;
+      FrameBuffer frame;
+      renderer.Render(in, settings, frame);
+      return frame;
+    };
+    const FrameBuffer all = render(s, false, false);
+    const FrameBuffer nearSide = render(s, true, false);
+    const FrameBuffer farSide = render(s, false, true);
+    const FrameBuffer nothing = render(s, true, true);
+    int covered = 0, nearer = 0, silhouette = 0;
+    for (std::size_t p = 0; p < all.Mask.size(); ++p)
+    {
+      covered += all.Mask[p];
+      silhouette += nearSide.Mask[p] != farSide.Mask[p];
+      nearer += nearSide.Mask[p] && farSide.Mask[p] && !(farSide.Depth[p] > nearSide.Depth[p]);
+    }
+    std::printf("face culling: %d pixels covered, %d differ in coverage between the near and the "
+                "far side, %d where the far side is not farther\n",
+      covered, silhouette, nearer);
+    CHECK(covered > 2000);
+    CHECK(SameBits(all, nearSide));     // the back faces are hidden anyway
+    CHECK(silhouette <= covered / 200); // only pixel centres on the outline may change side
+    CHECK(nearer == 0);
+    CHECK(std::count(nothing.Mask.begin(), nothing.Mask.end(), 1) == 0);
+
+    TriangleMesh wall;
+    wall.Points = { { -1, -1, 0 }, { 1, -1, 0 }, { 1, 1, 0 }, { -1, 1, 0 } };
+    wall.Triangles = { { 0, 1, 2 }, { 0, 2, 3 } }; // counter-clockwise seen from +z
+    Scene w = scene;
+    w.Mesh = &wall;
+    w.View = LookAt({ 0, 0, 5 }, { 0, 0, 0 }, 30.0, 4.0 / 3.0, 0.5, 50.0);
+    const FrameBuffer facing = render(w, false, false);
+    CHECK(std::count(facing.Mask.begin(), facing.Mask.end(), 1) > 1000);
+    CHECK(SameBits(render(w, true, false), facing));
+    const FrameBuffer culled = render(w, false, true);
+    CHECK(std::count(culled.Mask.begin(), culled.Mask.end(), 1) == 0);
+    wall.Triangles = { { 0, 2, 1 }, { 0, 3, 2 } }; // now facing away
+    const FrameBuffer away = render(w, false, false);
+    CHECK(std::count(away.Mask.begin(), away.Mask.end(), 1) > 1000);
+    CHECK(SameBits(render(w, false, true), away));
+    const FrameBuffer awayCulled = render(w, true, false);
+    CHECK(std::count(awayCulled.Mask.begin(), awayCulled.Mask.end(), 1) == 0);
+    settings.BackfaceCulling = settings.FrontfaceCulling = false;
+  }
+
   // The near plane: a floor reaching behind the camera is clipped in homogeneous coordinates;
   // no NaN or infinity anywhere, and the floor covers the lower part of the image.
   {

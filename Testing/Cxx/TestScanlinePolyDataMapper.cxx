@@ -243,6 +243,24 @@ int main(int argc, char* argv[])
     MaskCentroidX(compositeMapper->RenderImage(renderer, actor), &shownAgain);
     CHECK(shownAgain == both);
     actor->SetMapper(mapper);
+
+    // The property's face culling: front faces culled show the sphere's far side, farther at
+    // the image's centre; both culled, nothing.
+    auto centreDepth = [&]()
+    {
+      vtkImageData* culled = mapper->RenderImage(renderer, actor);
+      vtkDataArray* depth = culled->GetPointData()->GetArray("Depth");
+      return depth ? depth->GetComponent(75 * 200 + 100, 0) : -1.0;
+    };
+    const double nearDepth = centreDepth();
+    property->FrontfaceCullingOn();
+    const double farDepth = centreDepth();
+    property->BackfaceCullingOn();
+    const double noDepth = centreDepth();
+    property->FrontfaceCullingOff();
+    property->BackfaceCullingOff();
+    CHECK(nearDepth > 2.0 && nearDepth < 3.0 && farDepth > 3.0 && farDepth < 4.0);
+    CHECK(std::isinf(noDepth));
   }
   else
   {
