@@ -3,6 +3,7 @@
 find_program(SCANSHADE_PVBATCH pvbatch HINTS "${ParaView_PREFIX_PATH}/bin" /usr/bin)
 find_program(SCANSHADE_PARAVIEW paraview HINTS "${ParaView_PREFIX_PATH}/bin" /usr/bin)
 find_program(SCANSHADE_PVPYTHON pvpython HINTS "${ParaView_PREFIX_PATH}/bin" /usr/bin)
+find_program(SCANSHADE_PVSERVER pvserver HINTS "${ParaView_PREFIX_PATH}/bin" /usr/bin)
 find_program(SCANSHADE_XVFB_RUN xvfb-run)
 find_program(SCANSHADE_MPIEXEC NAMES mpiexec mpirun)
 if(NOT SCANSHADE_PVBATCH)
@@ -44,6 +45,16 @@ if(SCANSHADE_XVFB_RUN)
         "${out}/gui")
     set_tests_properties(ParaView.GUI PROPERTIES TIMEOUT 150)
   endif()
+
+  # Client-server: pvpython connected to a pvserver, against the built-in session.
+  if(SCANSHADE_PVSERVER AND SCANSHADE_PVPYTHON)
+    add_test(NAME ParaView.ClientServer
+      COMMAND "${SCANSHADE_XVFB_TEST}" -s "-screen 0 1280x1024x24"
+        sh "${CMAKE_CURRENT_SOURCE_DIR}/RunClientServer.sh" "${SCANSHADE_PVSERVER}"
+        "${SCANSHADE_PVPYTHON}" "${SCANSHADE_PVBATCH}" "${scripts}/TestClientServer.py"
+        "${plugin_file}" "$<TARGET_FILE:scanshade>" "${out}/client-server")
+    set_tests_properties(ParaView.ClientServer PROPERTIES TIMEOUT 180)
+  endif()
 endif()
 
 if(SCANSHADE_MPIEXEC)
@@ -66,13 +77,13 @@ add_test(NAME ParaView.Install
     "-DPLUGIN_SUBDIR=${CMAKE_INSTALL_LIBDIR}/${scanshade_plugin_subdir}/ScanShade"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/RunInstall.cmake")
 
-foreach(test ParaView.RenderView ParaView.GUI)
+foreach(test ParaView.RenderView ParaView.GUI ParaView.ClientServer)
   if(TEST ${test})
     set_property(TEST ${test} PROPERTY RESOURCE_LOCK xvfb) # one xvfb-run -a at a time
   endif()
 endforeach()
 foreach(test ParaView.Filters ParaView.AutoLoad ParaView.RenderView ParaView.GUI
-    ParaView.MPI.Ranks2 ParaView.MPI.Ranks3 ParaView.Install)
+    ParaView.ClientServer ParaView.MPI.Ranks2 ParaView.MPI.Ranks3 ParaView.Install)
   if(TEST ${test})
     set_property(TEST ${test} APPEND PROPERTY ENVIRONMENT ${test_env})
     set_property(TEST ${test} APPEND PROPERTY LABELS "paraview")

@@ -1,0 +1,88 @@
+"""ParaView.ClientServer: the Scanline Surface and the Scanline Shade filter in a client-server
+session (pvpython connected to a pvserver that loaded the plugin), or in the built-in session.
+
+usage: pvpython TestClientServer.py PLUGIN.so OUTDIR PORT   (client-server)
+       pvbatch TestClientServer.py PLUGIN.so OUTDIR         (built-in)
+
+Saves client-server-<name>.png or builtin-<name>.png in OUTDIR: a coarse sphere as Scanline
+Surface, flat and Phong; RunClientServer.sh requires the two sessions' screenshots to be
+identical. Here, in either session: the representation is offered, the CPU image is drawn (grey
+pixels, flat facets differ from Phong) and differs from the GPU's Surface, and the filter's image
+comes back to the client with its arrays.
+"""
+import os
+import sys
+
+from paraview.simple import *
+from paraview.vtk.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkIOImage import vtkPNGReader
+
+plugin, outdir = sys.argv[1], sys.argv[2]
+session = "builtin"
+if len(sys.argv) > 3:
+    Connect("localhost", int(sys.argv[3]))
+    LoadPlugin(plugin, remote=True, ns=globals())
+    session = "client-server"
+LoadPlugin(plugin, remote=False, ns=globals())
+failures = []
+
+
+def check(condition, message):
+    print(("ok   " if condition else "FAIL ") + "[%s] %s" % (session, message))
+    if not condition:
+        failures.append(message)
+
+
+def screenshot(name):
+    """Saves the view as <session>-<name>.png and returns its RGB pixels."""
+    path = os.path.join(outdir, "%s-%s.png" % (session, name))
+    SaveScreenshot(path, view, ImageResolution=[300, 200], TransparentBackground=0)
+    reader = vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    pixels = vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars())
+    return pixels.reshape(200, 300, -1)[:, :, :3].astype(int)
+
+
+view = CreateView("RenderView")
+view.ViewSize = [300, 200]
+view.OrientationAxesVisibility = 0
+view.Background = [0.2, 0.2, 0.3]
+view.UseColorPaletteForBackground = 0
+sphere = Sphere(ThetaResolution=8, PhiResolution=8)
+display = Show(sphere, view)
+ColorBy(display, ("POINTS", None))
+view.CameraPosition = [0.5, 0.8, 3.0]
+view.CameraFocalPoint = [0, 0, 0]
+view.CameraViewUp = [0, 1, 0]
+view.CameraViewAngle = 30
+gpu = screenshot("GpuSurface")
+
+display.SetRepresentationType("Scanline Surface")
+check(display.Representation == "Scanline Surface", "representation type is offered")
+display.ScanlineShadingMode = "Flat"
+flat = screenshot("ScanlineFlat")
+grey = (flat[:, :, 0] == flat[:, :, 1]) & (flat[:, :, 1] == flat[:, :, 2]) & (flat[:, :, 0] > 20)
+check(grey.sum() > 5000, "the CPU image is drawn (%d grey pixels)" % grey.sum())
+check((flat != gpu).any(), "the Scanline Surface is not the GPU's Surface")
+display.ScanlineShadingMode = "Phong"
+phong = screenshot("ScanlinePhong")
+check((phong != flat).any(), "Phong differs from flat")
+
+shade = ScanlineShade(Input=sphere, ImageSize=[64, 48], Shading="Gouraud")
+shade.UpdatePipeline()
+info = shade.GetDataInformation()
+arrays = [info.GetPointDataInformation().GetArrayInformation(i).GetName()
+          for i in range(info.GetPointDataInformation().GetNumberOfArrays())]
+check(info.GetNumberOfPoints() == 64 * 48, "the filter's image has 64 x 48 points")
+check(all(name in arrays for name in ("Intensity", "Depth", "Mask")),
+      "the filter's arrays reach the client (%s)" % ", ".join(arrays))
+image = servermanager.Fetch(shade)
+mask = vtk_to_numpy(image.GetPointData().GetArray("Mask"))
+check(image.GetDimensions() == (64, 48, 1) and 200 < mask.sum() < 64 * 48,
+      "the fetched image covers part of the frame (%d pixels)" % mask.sum())
+
+if failures:
+    print("%d check(s) failed" % len(failures))
+    sys.exit(1)
+print("all checks passed")
