@@ -8,6 +8,7 @@
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
+#include <vtkCellData.h>
 #include <vtkCompositeDataDisplayAttributes.h>
 #include <vtkCompositeDataIterator.h>
 #include <vtkCompositeDataSet.h>
@@ -483,9 +484,26 @@ private:
       leaf.Triangles.emplace_back(static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b),
         static_cast<std::uint32_t>(c));
     };
+    // Ghost cells are not drawn: another piece draws them (DUPLICATECELL), or no one is to
+    // (HIDDENCELL). They have shaped the averaged normals of the points this piece shares with
+    // them, which is what they are there for. Cell ids run over vertices, lines, polygons, then
+    // strips.
+    auto* ghosts = vtkUnsignedCharArray::SafeDownCast(
+      input->GetCellData()->GetArray(vtkDataSetAttributes::GhostArrayName()));
+    if (ghosts && ghosts->GetNumberOfTuples() < input->GetNumberOfCells())
+    {
+      ghosts = nullptr; // short (validation refuses it first): never read past its end
+    }
+    vtkIdType cell = input->GetNumberOfVerts() + input->GetNumberOfLines();
+    auto hidden = [ghosts](vtkIdType id)
+    {
+      return ghosts &&
+        (ghosts->GetValue(id) &
+          (vtkDataSetAttributes::DUPLICATECELL | vtkDataSetAttributes::HIDDENCELL));
+    };
     // Cell order is input order (polygons, then strips): z-buffer ties keep the first drawn.
     auto polys = vtkSmartPointer<vtkCellArrayIterator>::Take(input->GetPolys()->NewIterator());
-    for (polys->GoToFirstCell(); !polys->IsDoneWithTraversal(); polys->GoToNextCell())
+    for (polys->GoToFirstCell(); !polys->IsDoneWithTraversal(); polys->GoToNextCell(), ++cell)
     {
       vtkIdType size;
       const vtkIdType* ids;
@@ -493,6 +511,10 @@ private:
       if (!checkIds(size, ids))
       {
         return false;
+      }
+      if (hidden(cell))
+      {
+        continue;
       }
       if (size == 3)
       {
@@ -504,7 +526,7 @@ private:
       }
     }
     auto strips = vtkSmartPointer<vtkCellArrayIterator>::Take(input->GetStrips()->NewIterator());
-    for (strips->GoToFirstCell(); !strips->IsDoneWithTraversal(); strips->GoToNextCell())
+    for (strips->GoToFirstCell(); !strips->IsDoneWithTraversal(); strips->GoToNextCell(), ++cell)
     {
       vtkIdType size;
       const vtkIdType* ids;
@@ -512,6 +534,10 @@ private:
       if (!checkIds(size, ids))
       {
         return false;
+      }
+      if (hidden(cell))
+      {
+        continue;
       }
       for (vtkIdType k = 0; k + 2 < size; ++k)
       {

@@ -11,11 +11,22 @@ foreach(ranks 1 ${RANKS})
     message(FATAL_ERROR "pvbatch on ${ranks} rank(s) failed: ${result}")
   endif()
 endforeach()
-foreach(mode flat gouraud phong)
+# Averaged normals with one level of ghost cells are the 1-rank normals, in the filter
+# (ghosts-<mode>) or from Boundary-Aware Normals (normals-<mode>).
+foreach(mode flat gouraud phong ghosts-gouraud ghosts-phong normals-gouraud normals-phong)
   execute_process(
     COMMAND "${SCANSHADE}" compare --exact "${OUT}/ranks${RANKS}-${mode}.vti" "${OUT}/ranks1-${mode}.vti"
     RESULT_VARIABLE result)
   if(NOT result EQUAL 0)
     message(FATAL_ERROR "${mode}: the ${RANKS}-rank image differs from the 1-rank image")
+  endif()
+endforeach()
+# Without ghost cells the seams show: the comparison above can tell.
+foreach(mode seams-gouraud seams-phong)
+  execute_process(
+    COMMAND "${SCANSHADE}" compare --exact "${OUT}/ranks${RANKS}-${mode}.vti" "${OUT}/ranks1-${mode}.vti"
+    RESULT_VARIABLE result OUTPUT_QUIET)
+  if(NOT result EQUAL 1)
+    message(FATAL_ERROR "${mode}: without ghost cells the ${RANKS}-rank image should differ")
   endif()
 endforeach()

@@ -8,6 +8,8 @@
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDataSetAttributes.h>
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
 #include <vtkLight.h>
@@ -260,6 +262,80 @@ int main()
     shade->SetInputData(blocks);
     shade->Update();
     CHECK(alone > 0 && CountMask(shade->GetOutput()) == alone);
+  }
+
+  // Ghost cells (vtkGhostType): cells another piece owns (DUPLICATECELL) are not drawn, but
+  // shape the averaged normals of the points they share with this piece's cells. A sphere whose
+  // cells right of x = 0.2 are ghosts draws what the sphere without them draws (flat: the same
+  // image); in Gouraud with averaged normals each pixel of the remaining surface has the whole
+  // sphere's intensity, where without the ghosts the normals along the cut are not the sphere's.
+  {
+    vtkSmartPointer<vtkPolyData> whole = Sphere(0.0);
+    whole->GetPointData()->SetNormals(nullptr);
+    vtkNew<vtkPolyData> ghosted, owned;
+    ghosted->DeepCopy(whole);
+    owned->SetPoints(whole->GetPoints());
+    vtkNew<vtkCellArray> ownedPolys;
+    vtkNew<vtkUnsignedCharArray> ghosts;
+    ghosts->SetName(vtkDataSetAttributes::GhostArrayName());
+    ghosts->SetNumberOfTuples(whole->GetNumberOfCells());
+    int ghostCells = 0;
+    for (vtkIdType c = 0; c < whole->GetNumberOfCells(); ++c)
+    {
+      double centre[3] = { 0, 0, 0 }, p[3];
+      vtkIdType size;
+      const vtkIdType* ids;
+      whole->GetCellPoints(c, size, ids);
+      for (vtkIdType k = 0; k < size; ++k)
+      {
+        whole->GetPoint(ids[k], p);
+        centre[0] += p[0] / size;
+      }
+      const bool ghost = centre[0] > 0.2;
+      ghosts->SetValue(c, ghost ? vtkDataSetAttributes::DUPLICATECELL : 0);
+      ghostCells += ghost;
+      if (!ghost)
+        ownedPolys->InsertNextCell(size, ids);
+    }
+    ghosted->GetCellData()->AddArray(ghosts);
+    owned->SetPolys(ownedPolys);
+    CHECK(ghostCells > 100 && ghostCells < whole->GetNumberOfCells() / 2);
+    vtkNew<vtkCamera> camera;
+    camera->SetPosition(0.0, 0.0, 4.0);
+    camera->SetClippingRange(1.0, 20.0);
+    auto render = [&](vtkPolyData* input, int mode)
+    {
+      vtkNew<vtkScanlineShade> shade;
+      Configure(shade);
+      shade->SetCamera(camera);
+      shade->SetShadingMode(mode);
+      shade->SetNormalsSource(vtkScanlineShade::NORMALS_AVERAGED);
+      shade->SetInputData(input);
+      shade->Update();
+      vtkSmartPointer<vtkImageData> image = vtkSmartPointer<vtkImageData>::New();
+      image->DeepCopy(shade->GetOutput());
+      return image;
+    };
+    CHECK(SameArrays(render(ghosted, VTK_FLAT), render(owned, VTK_FLAT)));
+    vtkSmartPointer<vtkImageData> withGhosts = render(ghosted, VTK_GOURAUD);
+    vtkSmartPointer<vtkImageData> withoutGhosts = render(owned, VTK_GOURAUD);
+    vtkSmartPointer<vtkImageData> sphere = render(whole, VTK_GOURAUD);
+    CHECK(CountMask(withGhosts) == CountMask(withoutGhosts));
+    auto value = [](vtkImageData* image, const char* name, vtkIdType i)
+    { return image->GetPointData()->GetArray(name)->GetComponent(i, 0); };
+    int same = 0, different = 0, seams = 0;
+    for (vtkIdType i = 0; i < withGhosts->GetNumberOfPoints(); ++i)
+    {
+      if (value(withGhosts, "Mask", i) == 0 ||
+        value(withGhosts, "Depth", i) != value(sphere, "Depth", i))
+        continue; // background, or the inside seen where the ghosts are not drawn
+      const double intensity = value(withGhosts, "Intensity", i);
+      ++(intensity == value(sphere, "Intensity", i) ? same : different);
+      seams += intensity != value(withoutGhosts, "Intensity", i);
+    }
+    std::cout << "ghost cells: " << same << " pixels as the whole sphere's, " << different
+              << " not; " << seams << " differ without the ghosts\n";
+    CHECK(same > 300 && different == 0 && seams > 20);
   }
 
   // Bad input: each one error and an empty image.

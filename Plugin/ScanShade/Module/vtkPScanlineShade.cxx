@@ -76,7 +76,12 @@ int vtkPScanlineShade::RequestUpdateExtent(
   const int rank = this->Controller ? this->Controller->GetLocalProcessId() : 0;
   inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), rank);
   inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), ranks);
-  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+  // Averaged vertex normals need every triangle around each point of the piece: one level of
+  // ghost cells, where the pipeline can make them (a reader that stores them, the Ghost Cells
+  // Generator). They shape the normals only; the extraction leaves them undrawn.
+  const bool averages = ranks > 1 && this->GetShadingMode() != VTK_FLAT &&
+    this->GetNormalsSource() != vtkScanlineShade::NORMALS_FACE;
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), averages ? 1 : 0);
   return 1;
 }
 

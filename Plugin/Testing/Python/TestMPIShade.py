@@ -3,7 +3,8 @@
 usage: [mpiexec -np N] pvbatch TestMPIShade.py PLUGIN.so OUTDIR TAG
 
 Writes OUTDIR/TAG-<mode>.vti for flat, Gouraud and Phong (the sphere's own point normals),
-from rank 0, which holds the whole composited image. With N > 1 it also checks that rank 0 did
+from rank 0, which holds the whole composited image, and TAG-ghosts-<mode>.vti and
+TAG-seams-<mode>.vti for Gouraud and Phong with averaged normals, with and without ghost cells. With N > 1 it also checks that rank 0 did
 shade only its own piece. The driver compares the N-rank images with the 1-rank ones bit for bit.
 """
 import os
@@ -49,6 +50,28 @@ for mode in ("Flat", "Gouraud", "Phong"):
     writer.SetInputData(image)
     writer.SetDataModeToBinary()
     writer.Write()
+# Averaged normals need the triangles of the neighbouring pieces around each seam point: the
+# filter asks for one level of ghost cells, which the Ghost Cells Generator makes only when
+# asked (BuildIfRequired); they shape the normals and are not drawn. The same sphere without
+# them ("seams") shows where its normals lack the other pieces' triangles.
+coarse = Sphere(ThetaResolution=24, PhiResolution=12)
+# "normals": the same through Boundary-Aware Normals (whose output keeps the ghost cells it was
+# given, marked, for the filter to leave undrawn) and the filter's Input normals.
+ghosted = GhostCellsGenerator(Input=coarse, BuildIfRequired=1)
+for name, source, normals in (("ghosts", ghosted, "Averaged"), ("seams", coarse, "Averaged"),
+                              ("normals", BoundaryAwareNormals(Input=ghosted),
+                               "Input (averaged where missing)")):
+    averaged = ScanlineShade(Input=source, ImageSize=[240, 180], Ambient=0.1, Diffuse=0.7,
+                             Specular=0.3, SpecularPower=30)
+    averaged.VertexNormals = normals
+    for mode in ("Gouraud", "Phong"):
+        averaged.Shading = mode
+        averaged.UpdatePipeline()
+        writer = vtkXMLImageDataWriter()
+        writer.SetFileName(os.path.join(outdir, "%s-%s-%s.vti" % (tag, name, mode.lower())))
+        writer.SetInputData(sm.Fetch(averaged))
+        writer.SetDataModeToBinary()
+        writer.Write()
 if failed:
     raise RuntimeError("Scanline Shade over %d ranks: checks failed" % ranks)
 # (No sys.exit(0): under mpiexec it ends rank 0 before the others finalize MPI.)
