@@ -126,6 +126,48 @@ int main()
       CHECK_NEAR(value, reference, 1e-6);
     }
   }
+  // A positional light so far away that float cannot hold its distance squared (from 1.8e19)
+  // lit nothing; from 1e18 on (its largest coordinate) it lights as the model's limit: a
+  // directional light from where it is, with its attenuation and spot factor at that distance.
+  // Without attenuation that is the directional light, bit for bit; with the lecture's 1/(K + d),
+  // the ambient term alone; a far spot light lights inside its cone and not outside. At 1e17 it
+  // still takes the positional path, within float roundings of the same light.
+  {
+    const Material m = MakeMaterial(0.05, 0.5, 0.4, 20.0);
+    const glm::dvec3 towards = glm::normalize(glm::dvec3(1.0, -2.0, 3.0));
+    const glm::vec3 n = glm::normalize(glm::vec3(0.2f, -0.3f, 1.0f));
+    const glm::vec3 v = glm::normalize(glm::vec3(0.1f, -0.5f, 1.0f));
+    const glm::vec3 p(0.3f, -0.2f, 0.1f);
+    const float directional =
+      IlluminationModel(m, { Directional(-towards, 0.8) }, kEye).Evaluate(p, n, v);
+    CHECK(directional > 0.3f);
+    auto far = [&](double distance, const glm::dvec3& eye, const Attenuation& law)
+    {
+      Light light = Point(eye + distance * towards, law, 0.8);
+      return IlluminationModel(m, { light }, eye).Evaluate(p, n, v);
+    };
+    for (double distance : { 2e18, 1e20, 1e39, 1e300 }) // largest coordinates from 1.6e18 on
+    {
+      CHECK(far(distance, kEye, Attenuation::None()) == directional);
+      CHECK(far(distance, kEye, Attenuation::Lecture(1.0)) == 0.05f);
+      CHECK(far(distance, kEye, Attenuation::InverseSquare()) == 0.05f);
+    }
+    CHECK_NEAR(far(1e17, kEye, Attenuation::None()), directional, 1e-5);
+    // The light's offset from the eye overflows double itself: 1e308 each side of the origin.
+    const glm::dvec3 farEye = -1e308 * towards;
+    Light opposite = Point(1e308 * towards, Attenuation::None(), 0.8);
+    CHECK(IlluminationModel(m, { opposite }, farEye).Evaluate(p, n, v) == directional);
+    // A spot light 1e20 away, pointed at the scene or past it.
+    for (bool aimed : { true, false })
+    {
+      Light spot = Point(1e20 * towards, Attenuation::None(), 0.8);
+      spot.coneAngleDegrees = 10.0;
+      spot.spotExponent = 2.0;
+      spot.direction = aimed ? -towards : towards;
+      const float value = IlluminationModel(m, { spot }, kEye).Evaluate(p, n, v);
+      CHECK(aimed ? value == directional : value == 0.05f);
+    }
+  }
   // A light behind the surface adds neither diffuse nor a highlight, even for a viewer on r.
   {
     const glm::dvec3 s(0.3, 0.0, -1.0); // below the surface
