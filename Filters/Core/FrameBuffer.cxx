@@ -36,4 +36,15 @@ bool FrameBuffer::Resize(int width, int height)
   return true;
 }
 
+std::uint32_t* FrameBuffer::PrepareTriangleIds()
+{
+  if (this->ExternalTriangleId)
+  {
+    std::vector<std::uint32_t>().swap(this->TriangleId);
+    return this->ExternalTriangleId;
+  }
+  this->TriangleId.resize(this->GetNumberOfPixels());
+  return this->TriangleId.data();
+}
+
 } // namespace scanshade

@@ -30,6 +30,15 @@ struct FrameBuffer
   float* ExternalDepth = nullptr;
   std::uint8_t* ExternalMask = nullptr;
 
+  /// Optional (RenderSettings::TriangleIds): per pixel, the index in the mesh's Triangles of the
+  /// triangle whose shading the pixel shows, kNoTriangleId where it shows background. A frame
+  /// rendered with the option writes every pixel of it (so toggling it between frames needs no
+  /// care); one rendered without leaves it as it was, unallocated if never asked for. Into
+  /// ExternalTriangleId when set (GetNumberOfPixels() values), else into TriangleId.
+  static constexpr std::uint32_t kNoTriangleId = 0xffffffffu;
+  std::vector<std::uint32_t> TriangleId;
+  std::uint32_t* ExternalTriangleId = nullptr;
+
   /// Which render wrote the pixels: set by Renderer::Render to a number no other render in the
   /// process uses, 0 while the pixels may hold anything else. A renderer that finds its own last
   /// stamp here (on the same storage, size and background) knows the pixels outside that frame's
@@ -52,6 +61,8 @@ struct FrameBuffer
   }
   float* DepthData() { return this->IsExternal() ? this->ExternalDepth : this->Depth.data(); }
   std::uint8_t* MaskData() { return this->IsExternal() ? this->ExternalMask : this->Mask.data(); }
+  /// Sizes TriangleId to the frame unless external storage is set; returns where ids go.
+  std::uint32_t* PrepareTriangleIds();
   std::size_t GetNumberOfPixels() const { return std::size_t(this->Width) * this->Height; }
 };
 

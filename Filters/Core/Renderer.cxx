@@ -163,7 +163,8 @@ struct Renderer::Frame
   bool Bump;       // a height map to perturb normals with, texture coordinates, a non-zero scale
   bool Avx512Scan; // scan conversion runs its AVX-512 build
   bool Attributes; // scan conversion stores normals and positions (Phong, no bumps, AVX-512)
-  bool OutputHoldsLastFrame; // the output is this renderer's last frame, untouched since
+  bool OutputHoldsLastFrame;  // the output is this renderer's last frame, untouched since
+  std::uint32_t* TriangleIds; // where the per-pixel triangle ids go, or null when not asked for
 
   // The rows [first, second) of a band.
   std::pair<int, int> BandRows(int band) const
@@ -520,6 +521,7 @@ bool Renderer::Render(
     glm::floatBitsToUint(settings.Background) == glm::floatBitsToUint(this->LastBackground);
   frame.ForgetContents();
   this->LastStamp = 0;
+  f.TriangleIds = settings.TriangleIds ? frame.PrepareTriangleIds() : nullptr;
   this->PixelKey.resize(frame.GetNumberOfPixels());
   this->PixelTriangle.resize(frame.GetNumberOfPixels());
   this->PixelWeights.resize(frame.GetNumberOfPixels());
@@ -640,6 +642,10 @@ bool Renderer::Render(
               this->BandSpanned[band] = this->SpannedPixels(f, int(band));
               const Clock::time_point bandRasterized = Clock::now();
               outcome.Shaded = this->ShadeBand(f, *scratch, int(band));
+              if (f.TriangleIds)
+              {
+                this->WriteTriangleIds(f, int(band));
+              }
               outcome.RasterMs = Milliseconds(bandStart, bandRasterized);
               outcome.ShadingMs = Milliseconds(bandRasterized, Clock::now());
             }
@@ -3787,6 +3793,32 @@ std::size_t Renderer::ShadeBand(const Frame& f, Scratch& scratch, int band)
   }
   const Kernels::RowShader shader = Kernels::Choose(f, f.Settings->GeneralKernel, nullptr);
   return shader(context, rowBegin, rowEnd);
+}
+
+void Renderer::WriteTriangleIds(const Frame& f, int band) const
+{
+  // From the shaded output's mask, not the keys: shading leaves a pixel whose depth is beyond
+  // float range as background, and so must the ids. Whole rows every time, whatever the last
+  // frame held: the ids may have been off then, and the row ranges say nothing about them.
+  const std::size_t width = std::size_t(f.Settings->Width);
+  const std::pair<int, int> rows = f.BandRows(band);
+  const std::uint32_t* const order = this->BandTriangles[band].data();
+  const std::uint32_t* const pixelTriangles = this->PixelTriangle.data();
+  const std::uint8_t* const mask = f.Output->MaskData();
+  std::uint32_t* const ids = f.TriangleIds;
+  for (int row = rows.first; row < rows.second; ++row)
+  {
+    const std::size_t rowOffset = std::size_t(row) * width;
+    const std::size_t first = std::min<std::size_t>(this->RowFirst[row], width);
+    const std::size_t last = std::max<std::size_t>(this->RowLast[row], first);
+    std::fill(ids + rowOffset, ids + rowOffset + first, FrameBuffer::kNoTriangleId);
+    for (std::size_t pixel = rowOffset + first; pixel < rowOffset + last; ++pixel)
+    {
+      ids[pixel] =
+        mask[pixel] ? order[pixelTriangles[pixel] & kIdBits] : FrameBuffer::kNoTriangleId;
+    }
+    std::fill(ids + rowOffset + last, ids + rowOffset + width, FrameBuffer::kNoTriangleId);
+  }
 }
 
 } // namespace scanshade

@@ -82,6 +82,9 @@ struct RenderSettings
   /// Drops the triangles that face the camera (OpenGL's GL_FRONT culling, vtkProperty's
   /// FrontfaceCulling), as BackfaceCulling drops those that face away; both drop everything.
   bool FrontfaceCulling = false;
+  /// Also write FrameBuffer's per-pixel triangle ids (e.g. for hardware selection). Off, the
+  /// frame costs nothing more and the ids are not touched.
+  bool TriangleIds = false;
   /// Called on the thread that called Render with the fraction done (0..1], increasing, e.g. to
   /// move a progress bar: 1 when the frame is done, and 0.2 and 0.3 after set-up and binning
   /// when the calling thread takes part in the frame's parallel For (as with one thread); may be
@@ -199,6 +202,8 @@ private:
   // Returns the back faces it skipped as hidden.
   std::size_t RasterizeBand(const Frame& f, Scratch& scratch, int band);
   std::size_t ShadeBand(const Frame& f, Scratch& scratch, int band);
+  // The band's FrameBuffer::TriangleId values, once it is shaded (RenderSettings::TriangleIds).
+  void WriteTriangleIds(const Frame& f, int band) const;
   // Working memory of one task that runs concurrently with others (set-up caches, batches),
   // lent out and returned per task and kept between frames: nothing large is allocated per
   // frame, whether or not the thread library reuses its threads.

@@ -1,6 +1,6 @@
 # Unit tests of the VTK-free core: they link the core alone.
 foreach(test IN ITEMS TestFrameReuse TestHiddenBackFaces TestIllumination TestKernelEquivalence
-    TestRasterizerCoverage TestRenderer)
+    TestRasterizerCoverage TestRenderer TestTriangleIds)
   add_executable(${test} ${test}.cxx)
   target_link_libraries(${test} PRIVATE ScanShadeCore)
   find_package(Threads REQUIRED)
