@@ -79,7 +79,7 @@ void vtkScanlinePolyDataMapper::ComputeBounds()
   vtkMath::UninitializeBounds(this->Bounds);
   vtkBoundingBox box;
   scanshade::ForEachVisibleLeaf(this->GetInputDataObject(0, 0), this->CompositeAttributes,
-    [&box](vtkPolyData* leaf)
+    [&box](vtkPolyData* leaf, unsigned int)
     {
       if (leaf->GetNumberOfPoints() > 0)
       {

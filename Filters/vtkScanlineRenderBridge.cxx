@@ -17,6 +17,7 @@
 #include <vtkDataObjectTreeRange.h>
 #include <vtkFloatArray.h>
 #include <vtkIdList.h>
+#include <vtkIdTypeArray.h>
 #include <vtkImageData.h>
 #include <vtkLight.h>
 #include <vtkLightCollection.h>
@@ -38,6 +39,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <numeric>
 #include <sstream>
 
 namespace scanshade
@@ -224,9 +226,11 @@ namespace
 class PolyDataExtractor
 {
 public:
-  PolyDataExtractor(const MeshRequest& request, TriangleMesh& mesh, std::string& error)
+  PolyDataExtractor(const MeshRequest& request, TriangleMesh& mesh,
+    std::vector<vtkIdType>& triangleCells, std::string& error)
     : Request(request)
     , Mesh(mesh)
+    , TriangleCells(triangleCells)
     , Error(error)
   {
   }
@@ -245,9 +249,16 @@ public:
     vtkSmartPointer<vtkPolyData> source = input;
     const bool averaged = this->Request.Normals == NormalsSource::Averaged ||
       (this->Request.Normals == NormalsSource::Input && !input->GetPointData()->GetNormals());
-    if (this->Request.NeedsNormals && averaged && input->GetNumberOfPoints() > 0)
+    const bool averaging = this->Request.NeedsNormals && averaged && input->GetNumberOfPoints() > 0;
+    if (averaging || (this->Request.NeedsNormals && this->PerVertexBump()))
     {
-      source = this->AverageNormals(input);
+      // The filters may renumber cells (strips split into triangles): each cell carries its id
+      // in the input through them as cell data, so that a pixel maps back to the input's cell.
+      source = WithCellIds(input);
+    }
+    if (averaging)
+    {
+      source = this->AverageNormals(source);
       if (!source)
       {
         return false;
@@ -290,10 +301,28 @@ public:
     {
       this->Mesh.Triangles.push_back(t + shift);
     }
+    this->TriangleCells.insert(
+      this->TriangleCells.end(), this->LeafCells.begin(), this->LeafCells.end());
     return true;
   }
 
+  /// The name of the cell array WithCellIds adds.
+  static constexpr const char* kCellIdArray = "vtkScanlineInputCellId";
+
 private:
+  // A shallow copy of input whose cells carry their own ids (kCellIdArray).
+  static vtkSmartPointer<vtkPolyData> WithCellIds(vtkPolyData* input)
+  {
+    auto copy = vtkSmartPointer<vtkPolyData>::New();
+    copy->ShallowCopy(input); // its own attribute containers: the input's are not touched
+    vtkNew<vtkIdTypeArray> ids;
+    ids->SetName(kCellIdArray);
+    ids->SetNumberOfTuples(input->GetNumberOfCells());
+    std::iota(ids->GetPointer(0), ids->GetPointer(0) + ids->GetNumberOfTuples(), vtkIdType(0));
+    copy->GetCellData()->AddArray(ids);
+    return copy;
+  }
+
   bool PerVertexBump() const
   {
     return !this->Request.BumpArray.empty() ||
@@ -479,10 +508,23 @@ private:
     const vtkIdType pointCount = input->GetNumberOfPoints();
     auto checkIds = [&](vtkIdType size, const vtkIdType* ids)
     { return this->CheckIds(pointCount, size, ids); };
+    // Each triangle's cell: vtkPolyData numbers verts, lines, polys, strips in turn; through
+    // the normals filters, the input's number the cell carries (WithCellIds).
+    vtkIdTypeArray* inputIds =
+      vtkIdTypeArray::SafeDownCast(input->GetCellData()->GetAbstractArray(kCellIdArray));
+    if (inputIds &&
+      (inputIds->GetNumberOfComponents() != 1 ||
+        inputIds->GetNumberOfTuples() != input->GetNumberOfCells()))
+    {
+      inputIds = nullptr;
+    }
+    vtkIdType cell = input->GetNumberOfVerts() + input->GetNumberOfLines();
+    this->LeafCells.clear();
     auto add = [&](vtkIdType a, vtkIdType b, vtkIdType c)
     {
       leaf.Triangles.emplace_back(static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b),
         static_cast<std::uint32_t>(c));
+      this->LeafCells.push_back(inputIds ? inputIds->GetValue(cell) : cell);
     };
     // Ghost cells are not drawn: another piece draws them (DUPLICATECELL), or no one is to
     // (HIDDENCELL). They have shaped the averaged normals of the points this piece shares with
@@ -494,7 +536,6 @@ private:
     {
       ghosts = nullptr; // short (validation refuses it first): never read past its end
     }
-    vtkIdType cell = input->GetNumberOfVerts() + input->GetNumberOfLines();
     auto hidden = [ghosts](vtkIdType id)
     {
       return ghosts &&
@@ -636,6 +677,8 @@ private:
 
   const MeshRequest& Request;
   TriangleMesh& Mesh;
+  std::vector<vtkIdType>& TriangleCells;
+  std::vector<vtkIdType> LeafCells; // the cell of each triangle of the leaf being extracted
   std::string& Error;
   vtkNew<vtkPolygon> Polygon;
   vtkNew<vtkIdList> Triangles;
@@ -665,12 +708,15 @@ vtkMTimeType InputTime(vtkDataObject* input)
 } // namespace
 
 bool ForEachVisibleLeaf(vtkDataObject* input, vtkCompositeDataDisplayAttributes* blocks,
-  const std::function<bool(vtkPolyData*)>& visit)
+  const std::function<bool(vtkPolyData*, unsigned int)>& visit)
 {
   // Depth first, children in order: the order of vtkCompositeDataIterator's leaves, which keeps
-  // the triangles' order (and so which of two coincident triangles wins) as it was.
+  // the triangles' order (and so which of two coincident triangles wins) as it was. Flat
+  // indices count every node so met, empty ones too, from the root's 0, as VTK numbers them.
+  unsigned int next = 0;
   std::function<bool(vtkDataObject*, bool)> walk = [&](vtkDataObject* node, bool visible)
   {
+    const unsigned int flatIndex = next++;
     if (!node)
     {
       return true;
@@ -696,7 +742,8 @@ bool ForEachVisibleLeaf(vtkDataObject* input, vtkCompositeDataDisplayAttributes*
       auto it = vtkSmartPointer<vtkCompositeDataIterator>::Take(composite->NewIterator());
       for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
       {
-        if (!walk(it->GetCurrentDataObject(), visible))
+        auto* leaf = vtkPolyData::SafeDownCast(it->GetCurrentDataObject());
+        if (leaf && visible && !visit(leaf, it->GetCurrentFlatIndex()))
         {
           return false;
         }
@@ -704,7 +751,7 @@ bool ForEachVisibleLeaf(vtkDataObject* input, vtkCompositeDataDisplayAttributes*
       return true;
     }
     auto* leaf = vtkPolyData::SafeDownCast(node);
-    return !leaf || !visible || visit(leaf);
+    return !leaf || !visible || visit(leaf, flatIndex);
   };
   return walk(input, true);
 }
@@ -721,6 +768,9 @@ bool RenderBridge::UpdateMesh(vtkDataObject* input, const MeshRequest& request, 
     return true;
   }
   this->Mesh.Clear();
+  this->TriangleCells.clear();
+  this->Leaves.clear();
+  ++this->MeshGeneration;
   this->MeshValid = false;
   this->MeshInput = input;
   this->MeshInputTime = inputTime;
@@ -735,12 +785,24 @@ bool RenderBridge::UpdateMesh(vtkDataObject* input, const MeshRequest& request, 
     error = "BumpScale is not finite (or beyond float range)";
     return false;
   }
-  PolyDataExtractor extractor(request, this->Mesh, error);
+  PolyDataExtractor extractor(request, this->Mesh, this->TriangleCells, error);
   bool ok = true;
+  auto append = [&](vtkPolyData* leaf, unsigned int flatIndex)
+  {
+    const std::size_t first = this->Mesh.Triangles.size();
+    if (!extractor.Append(leaf))
+    {
+      return false;
+    }
+    if (this->Mesh.Triangles.size() > first)
+    {
+      this->Leaves.push_back({ leaf, flatIndex, first });
+    }
+    return true;
+  };
   if (vtkPolyData::SafeDownCast(input) || vtkCompositeDataSet::SafeDownCast(input))
   {
-    ok = ForEachVisibleLeaf(
-      input, blocks, [&extractor](vtkPolyData* leaf) { return extractor.Append(leaf); });
+    ok = ForEachVisibleLeaf(input, blocks, append);
   }
   else if (input)
   {
@@ -751,6 +813,8 @@ bool RenderBridge::UpdateMesh(vtkDataObject* input, const MeshRequest& request, 
   if (!ok)
   {
     this->Mesh.Clear();
+    this->TriangleCells.clear();
+    this->Leaves.clear();
     return false;
   }
   this->Height = HeightMap();
@@ -760,6 +824,8 @@ bool RenderBridge::UpdateMesh(vtkDataObject* input, const MeshRequest& request, 
           request.BumpImage, this->Height.Width, this->Height.Height, this->Height.Samples, error))
     {
       this->Mesh.Clear();
+      this->TriangleCells.clear();
+      this->Leaves.clear();
       this->Height = HeightMap();
       return false;
     }
@@ -832,6 +898,13 @@ void GetStageMilliseconds(const RenderStats& stats, double milliseconds[4])
   milliseconds[3] = stats.ShadingMs;
 }
 
+std::size_t RenderBridge::LeafOf(std::size_t triangle) const
+{
+  const auto after = std::upper_bound(this->Leaves.begin(), this->Leaves.end(), triangle,
+    [](std::size_t t, const SourceLeaf& leaf) { return t < leaf.FirstTriangle; });
+  return after == this->Leaves.begin() ? 0 : std::size_t(after - this->Leaves.begin()) - 1;
+}
+
 bool RenderBridge::GetBounds(double bounds[6]) const
 {
   if (this->Mesh.Points.empty())
@@ -887,6 +960,7 @@ vtkMTimeType RenderBridge::KeptArraysTime() const
 bool RenderBridge::Render(
   Scene scene, const RenderSettings& settings, int threads, vtkImageData* image, std::string& error)
 {
+  this->HasTriangleIds = false;
   if (settings.Width <= 0 || settings.Height <= 0 ||
     std::size_t(settings.Width) * std::size_t(settings.Height) > kMaxPixels)
   {
@@ -951,6 +1025,7 @@ bool RenderBridge::Render(
   this->Frame.ExternalIntensity = nullptr;
   this->Frame.ExternalDepth = nullptr;
   this->Frame.ExternalMask = nullptr;
+  this->HasTriangleIds = rendered && settings.TriangleIds;
   if (!rendered)
   {
     error = "rendering failed";

@@ -12,6 +12,7 @@
 #include <vtkSmartPointer.h> // For the kept arrays
 #include <vtkType.h>
 #include <vtkUnsignedCharArray.h> // For vtkSmartPointer<vtkUnsignedCharArray>
+#include <vtkWeakPointer.h>       // For SourceLeaf
 
 #include <functional>
 
@@ -127,9 +128,9 @@ MeshRequest MakeMeshRequest(ShadingMode mode, int normalsSource, double featureA
 /// input in the order vtkCompositeDataIterator visits them, leaving out the blocks that blocks
 /// (may be null) hides as vtkCompositePolyDataMapper2 does: a block's visibility holds for its
 /// whole subtree unless a block below has one of its own. Stops, returning false, at the first
-/// visit that returns false.
+/// visit that returns false. visit also gets the leaf's flat index (0 for a vtkPolyData input).
 bool ForEachVisibleLeaf(vtkDataObject* input, vtkCompositeDataDisplayAttributes* blocks,
-  const std::function<bool(vtkPolyData*)>& visit);
+  const std::function<bool(vtkPolyData*, unsigned int)>& visit);
 
 /// Setup, binning, rasterization and shading milliseconds of a render, in that order.
 void GetStageMilliseconds(const RenderStats& stats, double milliseconds[4]);
@@ -150,6 +151,23 @@ public:
   const TriangleMesh& GetMesh() const { return this->Mesh; }
   /// The height map for per-pixel bump mapping, or null.
   const HeightMap* GetHeightMap() const { return this->Height.IsValid() ? &this->Height : nullptr; }
+  /// Where the mesh's triangles come from, for selection: the leaves that gave triangles, in
+  /// mesh order, each with its flat index in the composite input (0 for a vtkPolyData input)
+  /// and its first triangle; and per triangle, its cell's id within its leaf's vtkPolyData
+  /// (polygons and strips numbered after verts and lines, as vtkPolyData numbers them).
+  struct SourceLeaf
+  {
+    vtkWeakPointer<vtkPolyData> Data;
+    unsigned int FlatIndex = 0;
+    std::size_t FirstTriangle = 0;
+  };
+  const std::vector<SourceLeaf>& GetSourceLeaves() const { return this->Leaves; }
+  const std::vector<vtkIdType>& GetTriangleCells() const { return this->TriangleCells; }
+  /// The index in GetSourceLeaves() of the leaf of a triangle of the mesh.
+  std::size_t LeafOf(std::size_t triangle) const;
+  /// Changes whenever UpdateMesh rebuilds the mesh (not when it finds it up to date).
+  std::uint64_t GetMeshGeneration() const { return this->MeshGeneration; }
+
   /// Bounds of the mesh's points; false when it has none.
   bool GetBounds(double bounds[6]) const;
 
@@ -163,9 +181,19 @@ public:
   bool Render(Scene scene, const RenderSettings& settings, int threads, vtkImageData* image,
     std::string& error);
   const RenderStats& GetStats() const { return this->Stats; }
+  /// The last render's per-pixel triangle ids (FrameBuffer::TriangleId), or null when it was
+  /// rendered without RenderSettings::TriangleIds (or failed).
+  const std::uint32_t* GetTriangleIds() const
+  {
+    return this->HasTriangleIds ? this->Frame.TriangleId.data() : nullptr;
+  }
 
 private:
   TriangleMesh Mesh;
+  std::vector<vtkIdType> TriangleCells;
+  std::vector<SourceLeaf> Leaves;
+  std::uint64_t MeshGeneration = 0;
+  bool HasTriangleIds = false;
   HeightMap Height;
   const vtkDataObject* MeshInput = nullptr;
   vtkMTimeType MeshInputTime = 0;
