@@ -28,7 +28,8 @@ namespace
 // pixel's position in the image (at the pixel centre, i + 0.5): floor() gives the texel index
 // independently of where the viewport sits in the framebuffer.
 const char* CompositorFSDecl = "uniform sampler2D texelData;\n"
-                               "uniform ivec2 imageSize;\n";
+                               "uniform ivec2 imageSize;\n"
+                               "uniform int encodedIds;\n";
 
 const char* CompositorFSImpl =
   "  ivec2 ij = clamp(ivec2(floor(texCoord * vec2(imageSize))), ivec2(0), imageSize - 1);\n"
@@ -37,7 +38,20 @@ const char* CompositorFSImpl =
   "  {\n"
   "    discard;\n"
   "  }\n"
-  "  gl_FragData[0] = vec4(texel.r, texel.r, texel.r, 1.0);\n"
+  "  if (encodedIds != 0)\n"
+  "  {\n"
+  // An integer below 2^24, exact in float: its three bytes as vtkHardwareSelector reads them
+  // back (red the lowest). Divisions by powers of two and floor are exact here.
+  "    float v = texel.r;\n"
+  "    float b = floor(v / 65536.0);\n"
+  "    float g = floor((v - b * 65536.0) / 256.0);\n"
+  "    float r = v - b * 65536.0 - g * 256.0;\n"
+  "    gl_FragData[0] = vec4(r / 255.0, g / 255.0, b / 255.0, 1.0);\n"
+  "  }\n"
+  "  else\n"
+  "  {\n"
+  "    gl_FragData[0] = vec4(texel.r, texel.r, texel.r, 1.0);\n"
+  "  }\n"
   "  gl_FragDepth = texel.g;\n";
 
 // Typed, single-component point-data array of the image, or nullptr.
@@ -278,6 +292,7 @@ void vtkScanlineDepthCompositor::RenderQuad(
   program->SetUniformi("texelData", this->Texture->GetTextureUnit());
   const int imageSize[2] = { imageWidth, imageHeight };
   program->SetUniform2i("imageSize", imageSize);
+  program->SetUniformi("encodedIds", this->EncodedIds ? 1 : 0);
   this->QuadHelper->Render();
   this->Texture->Deactivate();
 }
@@ -302,5 +317,6 @@ void vtkScanlineDepthCompositor::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Context: " << static_cast<void*>(this->Context.GetPointer()) << "\n";
   os << indent << "Texture: " << this->Texture->GetWidth() << "x" << this->Texture->GetHeight()
      << " (handle " << this->Texture->GetHandle() << ")\n";
+  os << indent << "EncodedIds: " << this->EncodedIds << "\n";
   os << indent << "QuadHelper: " << (this->QuadHelper ? "created" : "none") << "\n";
 }

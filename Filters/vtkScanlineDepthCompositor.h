@@ -34,6 +34,11 @@
  * through vtkOpenGLState before Draw() returns. The colour mask is left as the caller set it
  * (so depth-only prepasses behave as for ordinary geometry).
  *
+ * With EncodedIds on (hardware selection), "Intensity" holds integers in [0, 2^24) instead, each
+ * written as the colour (r, g, b) / 255 of its three bytes, red the lowest, as
+ * vtkHardwareSelector decodes a pass's pixels: exact, since the texture is 32-bit float and
+ * sampled nearest.
+ *
  * Call ReleaseGraphicsResources() from the owning mapper's ReleaseGraphicsResources().
  */
 
@@ -83,6 +88,13 @@ public:
    */
   static double ComputeWindowDepth(double distance, const double zNdcCoefficients[4]);
 
+  ///@{
+  /// Draw "Intensity" as 24-bit ids in the colour's three bytes rather than grey (default off).
+  vtkSetMacro(EncodedIds, bool);
+  vtkGetMacro(EncodedIds, bool);
+  vtkBooleanMacro(EncodedIds, bool);
+  ///@}
+
 protected:
   vtkScanlineDepthCompositor();
   ~vtkScanlineDepthCompositor() override;
@@ -110,6 +122,7 @@ protected:
   std::unique_ptr<vtkOpenGLQuadHelper> QuadHelper;
   vtkWeakPointer<vtkOpenGLRenderWindow> Context; // window the GL resources belong to
   std::vector<float> TexelData;                  // CPU staging buffer, RG interleaved
+  bool EncodedIds = false;
 
 private:
   vtkScanlineDepthCompositor(const vtkScanlineDepthCompositor&) = delete;

@@ -7,19 +7,30 @@
 #include <vtkAlgorithm.h>
 #include <vtkBoundingBox.h>
 #include <vtkCamera.h>
+#include <vtkCellData.h>
 #include <vtkCommand.h>
 #include <vtkCompositeDataDisplayAttributes.h>
+#include <vtkCompositeDataIterator.h>
+#include <vtkCompositeDataSet.h>
+#include <vtkDataArray.h>
+#include <vtkFloatArray.h>
+#include <vtkHardwareSelector.h>
+#include <vtkIdList.h>
 #include <vtkImageData.h>
 #include <vtkInformation.h>
 #include <vtkMath.h>
 #include <vtkMatrix4x4.h>
 #include <vtkObjectFactory.h>
 #include <vtkOpenGLRenderWindow.h>
+#include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <cmath>
 
 vtkStandardNewMacro(vtkScanlinePolyDataMapper);
 
@@ -27,13 +38,20 @@ vtkScanlinePolyDataMapper::vtkScanlinePolyDataMapper()
   : Bridge(new scanshade::RenderBridge)
   , Image(vtkImageData::New())
   , Compositor(vtkSmartPointer<vtkScanlineDepthCompositor>::New())
+  , SelectionCompositor(vtkSmartPointer<vtkScanlineDepthCompositor>::New())
+  , SelectionImage(vtkSmartPointer<vtkImageData>::New())
 {
+  this->SelectionCompositor->EncodedIdsOn();
 }
 
 vtkScanlinePolyDataMapper::~vtkScanlinePolyDataMapper()
 {
   this->SetRegionArrayName(nullptr);
   this->SetBumpArrayName(nullptr);
+  this->SetPointIdArrayName(nullptr);
+  this->SetCellIdArrayName(nullptr);
+  this->SetCompositeIdArrayName(nullptr);
+  this->SetProcessIdArrayName(nullptr);
   this->Image->Delete();
 }
 
@@ -126,7 +144,8 @@ vtkImageData* vtkScanlinePolyDataMapper::RenderImage(vtkRenderer* renderer, vtkA
   return this->Image;
 }
 
-bool vtkScanlinePolyDataMapper::Render(vtkRenderer* renderer, vtkActor* actor, const int size[2])
+bool vtkScanlinePolyDataMapper::Render(
+  vtkRenderer* renderer, vtkActor* actor, const int size[2], bool ids)
 {
   std::string error;
   vtkProperty* property = actor->GetProperty();
@@ -156,12 +175,261 @@ bool vtkScanlinePolyDataMapper::Render(vtkRenderer* renderer, vtkActor* actor, c
   settings.Interpolate = this->PerspectiveCorrect ? scanshade::Interpolation::PerspectiveCorrect
                                                   : scanshade::Interpolation::ScreenSpace;
   settings.ClampIntensity = this->ClampIntensity;
+  settings.TriangleIds = ids;
+  // A selection renders once per pass; the ids depend on the image size, the projection, the
+  // actor's matrix, the mesh and what decides coverage, none of which a pass changes.
+  std::vector<double> key;
+  if (ids)
+  {
+    key = { double(size[0]), double(size[1]), double(this->Bridge->GetMeshGeneration()),
+      double(this->GetMTime()), double(settings.Mode), double(settings.Interpolate),
+      double(settings.BackfaceCulling) };
+    for (int column = 0; column < 4; ++column)
+    {
+      for (int row = 0; row < 4; ++row)
+      {
+        key.push_back(scene.View.WorldToClip[column][row]);
+        key.push_back(scene.ModelMatrix[column][row]);
+      }
+    }
+    if (this->Bridge->GetTriangleIds() && key == this->IdsKey &&
+      this->Image->GetNumberOfPoints() == vtkIdType(size[0]) * size[1])
+    {
+      return true;
+    }
+  }
+  this->IdsKey.clear();
   if (!this->Bridge->Render(scene, settings, this->NumberOfThreads, this->Image, error))
   {
     vtkErrorMacro(<< error);
     return false;
   }
+  this->IdsKey = key;
   return true;
+}
+
+const unsigned int* vtkScanlinePolyDataMapper::GetLastTriangleIds() const
+{
+  return this->Bridge->GetTriangleIds();
+}
+
+bool vtkScanlinePolyDataMapper::GetSelectionCell(
+  unsigned int triangle, unsigned int& flatIndex, vtkIdType& cellId) const
+{
+  const std::vector<vtkIdType>& cells = this->Bridge->GetTriangleCells();
+  if (triangle >= cells.size())
+  {
+    return false;
+  }
+  flatIndex = this->Bridge->GetSourceLeaves()[this->Bridge->LeafOf(triangle)].FlatIndex;
+  cellId = cells[triangle];
+  return true;
+}
+
+namespace
+{
+// A one-component array of the data's cell (or point) data with one value per cell (point).
+vtkDataArray* SelectionArray(vtkDataSetAttributes* attributes, const char* name, vtkIdType count)
+{
+  vtkDataArray* array = name && attributes ? attributes->GetArray(name) : nullptr;
+  return array && array->GetNumberOfComponents() == 1 && array->GetNumberOfTuples() == count
+    ? array
+    : nullptr;
+}
+
+// The 24-bit value vtkHardwareSelector reads back from a colour it handed out.
+unsigned int ColorCode(const float color[3])
+{
+  unsigned int code = 0;
+  for (int c = 2; c >= 0; --c)
+  {
+    const long byte = std::lround(double(color[c]) * 255.0);
+    code = (code << 8) | static_cast<unsigned int>(byte < 0 ? 0 : (byte > 255 ? 255 : byte));
+  }
+  return code;
+}
+} // namespace
+
+void vtkScanlinePolyDataMapper::RenderSelectionPass(
+  vtkRenderer* renderer, vtkActor* actor, vtkHardwareSelector* selector)
+{
+  // Point selection is not supported. Drawing nothing, not even in the actor pass, keeps the
+  // prop from being hit: the point passes' black would read as point 0.
+  if (!this->DrawInWindow || !vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow()) ||
+    selector->GetFieldAssociation() != vtkDataObject::FIELD_ASSOCIATION_CELLS)
+  {
+    return;
+  }
+  if (!this->Static && this->GetInputAlgorithm())
+  {
+    this->GetInputAlgorithm()->Update();
+  }
+  int size[2], origin[2];
+  renderer->GetTiledSizeAndOrigin(&size[0], &size[1], &origin[0], &origin[1]);
+  if (size[0] <= 0 || size[1] <= 0)
+  {
+    return;
+  }
+  this->InvokeEvent(vtkCommand::StartEvent, nullptr);
+  const bool rendered = this->Render(renderer, actor, size, true);
+  this->InvokeEvent(vtkCommand::EndEvent, nullptr);
+  const unsigned int* ids = rendered ? this->Bridge->GetTriangleIds() : nullptr;
+  vtkDataArray* depth = this->Image->GetPointData()->GetArray("Depth");
+  const vtkIdType pixels = vtkIdType(size[0]) * size[1];
+  if (!ids || !depth || depth->GetNumberOfTuples() != pixels)
+  {
+    return;
+  }
+
+  // What the pass draws, as VTK 9.2's vtkHardwareSelector decodes it (24 bits a pass): the prop
+  // colour it hands out, the composite index and the cell id as they are (the actor pass says
+  // which pixels hold anything), the process id + 1.
+  selector->BeginRenderProp(); // sets the prop's colour (actor pass) or process id + 1
+  const int pass = selector->GetCurrentPass();
+  const unsigned int propCode = ColorCode(selector->GetPropColorValue());
+  const bool byProcessArray = pass == vtkHardwareSelector::PROCESS_PASS &&
+    selector->GetUseProcessIdFromData() && this->ProcessIdArrayName;
+  const bool drawn = pass == vtkHardwareSelector::ACTOR_PASS ||
+    pass == vtkHardwareSelector::COMPOSITE_INDEX_PASS ||
+    pass == vtkHardwareSelector::PROCESS_PASS || pass == vtkHardwareSelector::CELL_ID_LOW24 ||
+    pass == vtkHardwareSelector::CELL_ID_HIGH24;
+  const bool composite =
+    vtkCompositeDataSet::SafeDownCast(this->GetInputDataObject(0, 0)) != nullptr;
+
+  // The arrays each leaf offers, looked up once a pass.
+  struct LeafArrays
+  {
+    vtkPolyData* Data = nullptr;
+    vtkDataArray* CellIds = nullptr;
+    vtkDataArray* Composite = nullptr;
+    vtkDataArray* CellProcess = nullptr;
+    vtkDataArray* PointProcess = nullptr;
+  };
+  const auto& leaves = this->Bridge->GetSourceLeaves();
+  std::vector<LeafArrays> arrays(leaves.size());
+  for (std::size_t k = 0; k < leaves.size(); ++k)
+  {
+    vtkPolyData* data = leaves[k].Data;
+    if (!data)
+    {
+      continue;
+    }
+    const vtkIdType cells = data->GetNumberOfCells();
+    arrays[k].Data = data;
+    arrays[k].CellIds = SelectionArray(data->GetCellData(), this->CellIdArrayName, cells);
+    arrays[k].Composite = SelectionArray(data->GetCellData(), this->CompositeIdArrayName, cells);
+    arrays[k].CellProcess = SelectionArray(data->GetCellData(), this->ProcessIdArrayName, cells);
+    arrays[k].PointProcess =
+      SelectionArray(data->GetPointData(), this->ProcessIdArrayName, data->GetNumberOfPoints());
+  }
+
+  const std::vector<vtkIdType>& triangleCells = this->Bridge->GetTriangleCells();
+  vtkNew<vtkIdList> cellPoints;
+  vtkIdType maxCell = -1;
+  // The code of a triangle, worked out once per run of pixels showing it; -1: not drawn.
+  auto codeOf = [&](unsigned int triangle) -> long long
+  {
+    if (triangle >= triangleCells.size() || leaves.empty())
+    {
+      return -1;
+    }
+    const std::size_t leaf = this->Bridge->LeafOf(triangle);
+    const LeafArrays& a = arrays[leaf];
+    vtkIdType cell = triangleCells[triangle];
+    if (a.CellIds)
+    {
+      cell = static_cast<vtkIdType>(a.CellIds->GetComponent(cell, 0));
+    }
+    maxCell = std::max(maxCell, cell);
+    switch (pass)
+    {
+      case vtkHardwareSelector::ACTOR_PASS:
+        return propCode;
+      case vtkHardwareSelector::COMPOSITE_INDEX_PASS:
+      {
+        const double index = a.Composite ? a.Composite->GetComponent(triangleCells[triangle], 0)
+                                         : double(composite ? leaves[leaf].FlatIndex : 1u);
+        return index >= 0.0 && index <= double(0xffffff) ? (long long)(index) : -1;
+      }
+      case vtkHardwareSelector::PROCESS_PASS:
+      {
+        if (!byProcessArray)
+        {
+          return propCode;
+        }
+        double process = -1.0;
+        if (a.CellProcess)
+        {
+          process = a.CellProcess->GetComponent(triangleCells[triangle], 0);
+        }
+        else if (a.PointProcess)
+        {
+          a.Data->GetCellPoints(triangleCells[triangle], cellPoints);
+          if (cellPoints->GetNumberOfIds() > 0)
+          {
+            process = a.PointProcess->GetComponent(cellPoints->GetId(0), 0);
+          }
+        }
+        return process >= 0.0 && process < double(0xffffff) ? (long long)(process) + 1 : propCode;
+      }
+      case vtkHardwareSelector::CELL_ID_LOW24:
+        return cell >= 0 ? (long long)(cell & 0xffffff) : -1;
+      case vtkHardwareSelector::CELL_ID_HIGH24:
+        return cell >= 0 ? (long long)((cell >> 24) & 0xffffff) : -1;
+      default:
+        return -1;
+    }
+  };
+
+  vtkFloatArray* codes =
+    vtkFloatArray::SafeDownCast(this->SelectionImage->GetPointData()->GetArray("Intensity"));
+  vtkUnsignedCharArray* mask =
+    vtkUnsignedCharArray::SafeDownCast(this->SelectionImage->GetPointData()->GetArray("Mask"));
+  if (!codes || !mask)
+  {
+    vtkNew<vtkFloatArray> newCodes;
+    newCodes->SetName("Intensity");
+    vtkNew<vtkUnsignedCharArray> newMask;
+    newMask->SetName("Mask");
+    this->SelectionImage->GetPointData()->AddArray(newCodes);
+    this->SelectionImage->GetPointData()->AddArray(newMask);
+    codes = newCodes;
+    mask = newMask;
+  }
+  codes->SetNumberOfTuples(pixels);
+  mask->SetNumberOfTuples(pixels);
+  float* codeOut = codes->GetPointer(0);
+  unsigned char* maskOut = mask->GetPointer(0);
+  unsigned int lastTriangle = 0xffffffffu;
+  long long lastCode = -1;
+  for (vtkIdType p = 0; p < pixels; ++p)
+  {
+    const unsigned int triangle = ids[p];
+    if (triangle != lastTriangle)
+    {
+      lastTriangle = triangle;
+      lastCode = triangle == 0xffffffffu ? -1 : codeOf(triangle);
+    }
+    codeOut[p] = lastCode >= 0 ? static_cast<float>(lastCode) : 0.0f; // below 2^24: exact
+    maskOut[p] = lastCode >= 0;
+  }
+  if (maxCell >= 0)
+  {
+    selector->UpdateMaximumCellId(maxCell);
+  }
+  codes->Modified();
+  mask->Modified();
+  if (drawn)
+  {
+    this->SelectionImage->SetDimensions(size[0], size[1], 1);
+    this->SelectionImage->GetPointData()->AddArray(depth); // the frame's own, shared
+    vtkMatrix4x4* projection = renderer->GetActiveCamera()->GetProjectionTransformMatrix(
+      double(size[0]) / size[1], -1.0, 1.0);
+    double coefficients[4] = { projection->GetElement(2, 2), projection->GetElement(2, 3),
+      projection->GetElement(3, 2), projection->GetElement(3, 3) };
+    this->SelectionCompositor->Draw(renderer, this->SelectionImage, coefficients);
+  }
+  selector->EndRenderProp();
 }
 
 void vtkScanlinePolyDataMapper::RenderPiece(vtkRenderer* renderer, vtkActor* actor)
@@ -171,12 +439,17 @@ void vtkScanlinePolyDataMapper::RenderPiece(vtkRenderer* renderer, vtkActor* act
     vtkErrorMacro(<< "No input!");
     return;
   }
+  if (vtkHardwareSelector* selector = renderer->GetSelector())
+  {
+    // Hardware selection draws ids, not colours.
+    this->RenderSelectionPass(renderer, actor, selector);
+    return;
+  }
   this->InvokeEvent(vtkCommand::StartEvent, nullptr);
   vtkImageData* image = this->RenderImage(renderer, actor);
   this->InvokeEvent(vtkCommand::EndEvent, nullptr);
-  // Hardware selection draws ids, not colours: the grey image would overwrite them.
   const bool live = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow()) != nullptr;
-  if (this->DrawInWindow && live && !renderer->GetSelector() && image->GetNumberOfPoints() > 0)
+  if (this->DrawInWindow && live && image->GetNumberOfPoints() > 0)
   {
     int* dimensions = image->GetDimensions();
     vtkMatrix4x4* projection = renderer->GetActiveCamera()->GetProjectionTransformMatrix(
@@ -235,4 +508,11 @@ void vtkScanlinePolyDataMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BumpScale: " << this->BumpScale << "\n";
   os << indent << "BumpArrayName: " << (this->BumpArrayName ? this->BumpArrayName : "(none)")
      << "\n";
+  for (const auto& name : { std::make_pair("PointIdArrayName", this->PointIdArrayName),
+         std::make_pair("CellIdArrayName", this->CellIdArrayName),
+         std::make_pair("CompositeIdArrayName", this->CompositeIdArrayName),
+         std::make_pair("ProcessIdArrayName", this->ProcessIdArrayName) })
+  {
+    os << indent << name.first << ": " << (name.second ? name.second : "(none)") << "\n";
+  }
 }

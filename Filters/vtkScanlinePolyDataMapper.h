@@ -20,6 +20,16 @@
  * vtkMultiBlockDataSet); block visibilities in a vtkCompositeDataDisplayAttributes hide blocks
  * as in vtkCompositePolyDataMapper2 (block colours and opacities do not apply). Scalars are not
  * coloured: the image is monochrome.
+ *
+ * Hardware selection (vtkHardwareSelector, cells): while the renderer has a selector, RenderPiece
+ * draws, instead of the grey image, the ids of the pass the selector asks for, per pixel of the
+ * CPU image and with its depth: the prop's colour (ACTOR_PASS), the leaf's composite flat index
+ * (1 for a vtkPolyData, as vtkOpenGLPolyDataMapper reports), the process id and the cell id
+ * (low and high 24 bits), as VTK's OpenGL mappers encode them. The ids come from the frame
+ * rendered for the first pass, reused while the size, camera, actor matrix and mesh stay the
+ * same. Where a leaf has the arrays named below, their values are reported instead, as
+ * vtkOpenGLPolyDataMapper does. Point selection is not supported: the point-id passes draw
+ * nothing, so a point selection finds nothing here.
  */
 #ifndef vtkScanlinePolyDataMapper_h
 #define vtkScanlinePolyDataMapper_h
@@ -30,8 +40,10 @@
 
 #include <memory> // For std::unique_ptr
 #include <string> // For std::string
+#include <vector> // For std::vector
 
 class vtkCompositeDataDisplayAttributes;
+class vtkHardwareSelector;
 class vtkImageData;
 class vtkScanlineDepthCompositor;
 namespace scanshade
@@ -124,6 +136,31 @@ public:
   ///@}
 
   ///@{
+  /// Arrays hardware selection reports instead of a cell's own index, its leaf's flat index and
+  /// the selector's process id, where a leaf has them (default none): an integer cell-data array
+  /// of cell ids (ParaView: vtkOriginalCellIds), one of composite indices (vtkCompositeIndex),
+  /// and a point- or cell-data array of process ids (vtkProcessId; a cell takes its first
+  /// point's), used only with the selector's UseProcessIdFromData. PointIdArrayName is kept for
+  /// ParaView's sake; point selection is not supported.
+  vtkSetStringMacro(PointIdArrayName);
+  vtkGetStringMacro(PointIdArrayName);
+  vtkSetStringMacro(CellIdArrayName);
+  vtkGetStringMacro(CellIdArrayName);
+  vtkSetStringMacro(CompositeIdArrayName);
+  vtkGetStringMacro(CompositeIdArrayName);
+  vtkSetStringMacro(ProcessIdArrayName);
+  vtkGetStringMacro(ProcessIdArrayName);
+  ///@}
+
+  /// The per-pixel triangle ids of the last render (row 0 at the bottom, 0xffffffff on
+  /// background), indices into the triangles the mapper made of its input; null unless that
+  /// render was a selection pass's. GetSelectionCell maps one back to its cell.
+  const unsigned int* GetLastTriangleIds() const;
+  /// The cell a triangle of the last mesh comes from: its leaf's flat index in a composite input
+  /// (0 for a vtkPolyData) and its id in the leaf. False for an index out of range.
+  bool GetSelectionCell(unsigned int triangle, unsigned int& flatIndex, vtkIdType& cellId) const;
+
+  ///@{
   /// Figures of the last CPU render, as vtkScanlineShade gives them.
   double GetLastRenderMilliseconds() const;
   void GetLastStageMilliseconds(double milliseconds[4]) const;
@@ -152,16 +189,26 @@ protected:
   bool DrawInWindow = true;
   double BumpScale = 1.0;
   char* BumpArrayName = nullptr;
+  char* PointIdArrayName = nullptr;
+  char* CellIdArrayName = nullptr;
+  char* CompositeIdArrayName = nullptr;
+  char* ProcessIdArrayName = nullptr;
 
 private:
   vtkScanlinePolyDataMapper(const vtkScanlinePolyDataMapper&) = delete;
   void operator=(const vtkScanlinePolyDataMapper&) = delete;
 
-  bool Render(vtkRenderer* renderer, vtkActor* actor, const int size[2]);
+  // ids: a selection pass's render, with per-pixel triangle ids (reused when still valid).
+  bool Render(vtkRenderer* renderer, vtkActor* actor, const int size[2], bool ids = false);
+  void RenderSelectionPass(vtkRenderer* renderer, vtkActor* actor, vtkHardwareSelector* selector);
 
   std::unique_ptr<scanshade::RenderBridge> Bridge;
   vtkImageData* Image;
   vtkSmartPointer<vtkScanlineDepthCompositor> Compositor;
+  vtkSmartPointer<vtkScanlineDepthCompositor> SelectionCompositor; // EncodedIds on
+  vtkSmartPointer<vtkImageData> SelectionImage;
+  // What the ids of the last render depend on: equal, a selection pass reuses them.
+  std::vector<double> IdsKey;
   vtkSmartPointer<vtkImageData> BumpMap;
   vtkSmartPointer<vtkCompositeDataDisplayAttributes> CompositeAttributes;
 };

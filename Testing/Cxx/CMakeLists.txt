@@ -7,7 +7,7 @@ set(vtk_test_modules
   VTK::FiltersSources VTK::ImagingCore VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle
   VTK::RenderingFreeType)
 
-foreach(test IN ITEMS TestScanlineShade TestScanlinePolyDataMapper)
+foreach(test IN ITEMS TestScanlineShade TestScanlinePolyDataMapper TestScanlineSelection)
   add_executable(${test} ${test}.cxx)
   target_link_libraries(${test} PRIVATE ${vtk_test_modules})
   target_include_directories(${test} PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Core") # CoreTest.h
@@ -21,6 +21,9 @@ add_test(NAME Filters.ScanlinePolyDataMapperLiveWindow
 # Two xvfb-run -a started at once can pick the same display and one fails: tests that open a
 # window take the lock "xvfb" in turn.
 set_tests_properties(Filters.ScanlinePolyDataMapperLiveWindow PROPERTIES RESOURCE_LOCK xvfb)
+add_test(NAME Filters.ScanlineSelection
+  COMMAND ${SCANSHADE_XVFB_TEST} $<TARGET_FILE:TestScanlineSelection>)
+set_tests_properties(Filters.ScanlineSelection PROPERTIES TIMEOUT 120 RESOURCE_LOCK xvfb)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/CompositorTests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/NormalsTests.cmake)

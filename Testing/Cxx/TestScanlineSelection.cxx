@@ -1,0 +1,312 @@
+// Hardware cell selection (vtkHardwareSelector) of actors drawn by vtkScanlinePolyDataMapper in a
+// live window (run under xvfb-run). A rectangle selects exactly the cells the mapper's own
+// per-pixel ids show in it, which for a plane of quads seen head-on are known in advance and
+// equal what VTK's OpenGL mapper selects in the same view (of the plane without the vertex cell,
+// which OpenGL draws and the scanline renderer does not); cell ids skip verts and lines as
+// vtkPolyData numbers cells; a cell-id array (ParaView's vtkOriginalCellIds) is reported instead
+// of the index, values past 24 bits included (the high pass); composite input reports each
+// block's flat index; a GPU actor in front hides what it covers; point selection finds nothing.
+#include "vtkScanlinePolyDataMapper.h"
+
+#include "CoreTest.h"
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkCubeSource.h>
+#include <vtkHardwareSelector.h>
+#include <vtkIdTypeArray.h>
+#include <vtkInformation.h>
+#include <vtkMultiBlockDataSet.h>
+#include <vtkNew.h>
+#include <vtkPlaneSource.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkSelection.h>
+#include <vtkSelectionNode.h>
+#include <vtkSmartPointer.h>
+
+#include <iostream>
+#include <map>
+#include <set>
+#include <utility>
+
+namespace
+{
+
+constexpr int kWidth = 200;
+constexpr int kHeight = 150;
+
+using CellSet = std::set<std::pair<unsigned int, vtkIdType>>; // (composite index, cell id)
+
+// A plane of 4 x 3 quads in z = 0, [0, 4] x [0, 3], cells 0-11 row by row from the bottom.
+vtkSmartPointer<vtkPolyData> Plane()
+{
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetOrigin(0.0, 0.0, 0.0);
+  plane->SetPoint1(4.0, 0.0, 0.0);
+  plane->SetPoint2(0.0, 3.0, 0.0);
+  plane->SetResolution(4, 3);
+  plane->Update();
+  vtkSmartPointer<vtkPolyData> output = plane->GetOutput();
+  return output;
+}
+
+// The same plane with a vertex cell before its quads: the quads are cells 1-12.
+vtkSmartPointer<vtkPolyData> PlaneAfterVertex()
+{
+  auto data = vtkSmartPointer<vtkPolyData>::New();
+  data->DeepCopy(Plane());
+  vtkNew<vtkCellArray> verts;
+  const vtkIdType point = 0;
+  verts->InsertNextCell(1, &point);
+  data->SetVerts(verts);
+  return data;
+}
+
+// Head on, parallel projection: [0, 4] x [0, 3] fills [20, 180) x [15, 135) of the window, 40
+// pixels a quad, quad edges between pixel centres.
+void SetCamera(vtkRenderer* renderer)
+{
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->ParallelProjectionOn();
+  camera->SetFocalPoint(2.0, 1.5, 0.0);
+  camera->SetPosition(2.0, 1.5, 10.0);
+  camera->SetViewUp(0.0, 1.0, 0.0);
+  camera->SetParallelScale(kHeight / 2.0 / 40.0);
+  camera->SetClippingRange(1.0, 20.0);
+}
+
+// What the selector gives for the rectangle, per prop.
+std::map<vtkProp*, CellSet> Select(
+  vtkRenderer* renderer, int field, unsigned x0, unsigned y0, unsigned x1, unsigned y1)
+{
+  vtkNew<vtkHardwareSelector> selector;
+  selector->SetRenderer(renderer);
+  selector->SetFieldAssociation(field);
+  selector->SetArea(x0, y0, x1, y1);
+  std::map<vtkProp*, CellSet> found;
+  vtkSmartPointer<vtkSelection> selection;
+  selection.TakeReference(selector->Select());
+  for (unsigned int n = 0; selection && n < selection->GetNumberOfNodes(); ++n)
+  {
+    vtkSelectionNode* node = selection->GetNode(n);
+    auto* prop = vtkProp::SafeDownCast(node->GetProperties()->Get(vtkSelectionNode::PROP()));
+    const unsigned int composite = node->GetProperties()->Has(vtkSelectionNode::COMPOSITE_INDEX())
+      ? node->GetProperties()->Get(vtkSelectionNode::COMPOSITE_INDEX())
+      : 0;
+    auto* ids = vtkIdTypeArray::SafeDownCast(node->GetSelectionList());
+    for (vtkIdType k = 0; ids && k < ids->GetNumberOfTuples(); ++k)
+    {
+      found[prop].insert({ composite, ids->GetValue(k) });
+    }
+  }
+  return found;
+}
+
+// The cells the mapper's last per-pixel ids show in the rectangle; composite 1 for a
+// vtkPolyData input, as VTK's mappers report it.
+CellSet Visible(vtkScanlinePolyDataMapper* mapper, bool composite, unsigned x0, unsigned y0,
+  unsigned x1, unsigned y1)
+{
+  CellSet cells;
+  const unsigned int* ids = mapper->GetLastTriangleIds();
+  CHECK(ids != nullptr);
+  for (unsigned y = y0; ids && y <= y1; ++y)
+  {
+    for (unsigned x = x0; x <= x1; ++x)
+    {
+      const unsigned int triangle = ids[y * kWidth + x];
+      unsigned int flat = 0;
+      vtkIdType cell = -1;
+      if (triangle != 0xffffffffu && mapper->GetSelectionCell(triangle, flat, cell))
+      {
+        cells.insert({ composite ? flat : 1u, cell });
+      }
+    }
+  }
+  return cells;
+}
+
+CellSet Cells(unsigned int composite, std::initializer_list<vtkIdType> ids)
+{
+  CellSet cells;
+  for (vtkIdType id : ids)
+  {
+    cells.insert({ composite, id });
+  }
+  return cells;
+}
+
+void Print(const char* what, const CellSet& cells)
+{
+  std::cout << what << ":";
+  for (const auto& cell : cells)
+  {
+    std::cout << " " << cell.first << "/" << cell.second;
+  }
+  std::cout << "\n";
+}
+
+struct View
+{
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkRenderWindow> Window;
+  View()
+  {
+    this->Window->SetSize(kWidth, kHeight);
+    this->Window->SetMultiSamples(0);
+    this->Window->AddRenderer(this->Renderer);
+    SetCamera(this->Renderer);
+  }
+};
+
+} // namespace
+
+int main()
+{
+  const int cells = vtkDataObject::FIELD_ASSOCIATION_CELLS;
+
+  // One plane, Scanline and OpenGL mappers side by side in two windows of the same view.
+  {
+    View view;
+    vtkNew<vtkScanlinePolyDataMapper> mapper;
+    mapper->SetInputData(PlaneAfterVertex());
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    view.Renderer->AddActor(actor);
+    view.Window->Render();
+
+    View gpuView;
+    vtkNew<vtkPolyDataMapper> gpuMapper;
+    gpuMapper->SetInputData(Plane()); // OpenGL draws the vertex too: the plane alone
+    vtkNew<vtkActor> gpuActor;
+    gpuActor->SetMapper(gpuMapper);
+    gpuView.Renderer->AddActor(gpuActor);
+    gpuView.Window->Render();
+
+    struct Case
+    {
+      unsigned X0, Y0, X1, Y1;
+      CellSet Expected;
+    };
+    const Case cases[] = {
+      { 0, 0, kWidth - 1, kHeight - 1, Cells(1, { 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12 }) },
+      { 25, 20, 50, 50, Cells(1, { 1 }) },          // inside the first quad
+      { 55, 50, 90, 60, Cells(1, { 1, 2, 5, 6 }) }, // across two rows and columns
+      { 175, 130, 199, 149, Cells(1, { 12 }) },     // the last quad's corner and background
+      { 0, 0, 10, 10, CellSet() },                  // background only
+    };
+    for (const Case& c : cases)
+    {
+      std::map<vtkProp*, CellSet> found = Select(view.Renderer, cells, c.X0, c.Y0, c.X1, c.Y1);
+      CHECK(found.count(actor) == (c.Expected.empty() ? 0u : 1u));
+      const CellSet visible = Visible(mapper, false, c.X0, c.Y0, c.X1, c.Y1);
+      std::map<vtkProp*, CellSet> gpu = Select(gpuView.Renderer, cells, c.X0, c.Y0, c.X1, c.Y1);
+      Print("scanline", found[actor]);
+      Print("visible ", visible);
+      Print("opengl  ", gpu[gpuActor]);
+      CHECK(found[actor] == visible);
+      CHECK(found[actor] == c.Expected);
+      CellSet expectedGpu; // the same quads, numbered from 0
+      for (const auto& cell : c.Expected)
+      {
+        expectedGpu.insert({ cell.first, cell.second - 1 });
+      }
+      CHECK(gpu[gpuActor] == expectedGpu);
+    }
+
+    // A GPU cube in front of the left half hides those quads; it is selected itself.
+    vtkNew<vtkCubeSource> cube;
+    cube->SetBounds(-1.0, 2.0, -1.0, 4.0, 1.0, 2.0);
+    vtkNew<vtkPolyDataMapper> cubeMapper;
+    cubeMapper->SetInputConnection(cube->GetOutputPort());
+    vtkNew<vtkActor> cubeActor;
+    cubeActor->SetMapper(cubeMapper);
+    view.Renderer->AddActor(cubeActor);
+    view.Window->Render();
+    std::map<vtkProp*, CellSet> found = Select(view.Renderer, cells, 0, 0, kWidth - 1, kHeight - 1);
+    Print("behind the cube", found[actor]);
+    CHECK(found[actor] == Cells(1, { 3, 4, 7, 8, 11, 12 }));
+    CHECK(!found[cubeActor].empty());
+    view.Renderer->RemoveActor(cubeActor);
+
+    // Point selection is not supported: nothing, and no crash.
+    found =
+      Select(view.Renderer, vtkDataObject::FIELD_ASSOCIATION_POINTS, 0, 0, kWidth - 1, kHeight - 1);
+    CHECK(found.count(actor) == 0);
+
+    // A cell-id array is reported instead of the index, past 24 bits too (the high pass).
+    vtkSmartPointer<vtkPolyData> tagged = PlaneAfterVertex();
+    vtkNew<vtkIdTypeArray> original;
+    original->SetName("vtkOriginalCellIds");
+    for (vtkIdType k = 0; k < tagged->GetNumberOfCells(); ++k)
+    {
+      original->InsertNextValue((vtkIdType(1) << 30) + 7 * k);
+    }
+    tagged->GetCellData()->AddArray(original);
+    mapper->SetInputData(tagged);
+    mapper->SetCellIdArrayName("vtkOriginalCellIds");
+    view.Window->Render();
+    found = Select(view.Renderer, cells, 55, 50, 90, 60);
+    Print("original ids", found[actor]);
+    const vtkIdType base = vtkIdType(1) << 30;
+    CHECK(found[actor] == Cells(1, { base + 7, base + 14, base + 35, base + 42 }));
+  }
+
+  // Composite input: two blocks side by side, the second made of a triangle strip after a line;
+  // averaged normals (the filters' renumbering of strips is undone).
+  {
+    View view;
+    vtkNew<vtkMultiBlockDataSet> blocks;
+    blocks->SetNumberOfBlocks(2);
+    blocks->SetBlock(0, Plane());
+    vtkNew<vtkPolyData> strip;
+    // A strip over [0, 4] x [-1, 0], below the plane: the zigzag (0,-1) (0,0) (1,-1) (1,0) ...
+    vtkNew<vtkPoints> points;
+    for (int k = 0; k <= 4; ++k)
+    {
+      points->InsertNextPoint(k, -1.0, 0.0);
+      points->InsertNextPoint(k, 0.0, 0.0);
+    }
+    vtkNew<vtkCellArray> lines;
+    const vtkIdType line[2] = { 0, 1 };
+    lines->InsertNextCell(2, line);
+    strip->SetLines(lines);
+    vtkNew<vtkCellArray> strips;
+    vtkIdType zigzag[10];
+    for (int k = 0; k < 10; ++k)
+    {
+      zigzag[k] = k;
+    }
+    strips->InsertNextCell(10, zigzag);
+    strip->SetStrips(strips);
+    strip->SetPoints(points);
+    blocks->SetBlock(1, strip);
+
+    vtkNew<vtkScanlinePolyDataMapper> mapper;
+    mapper->SetInputDataObject(blocks);
+    mapper->SetNormalsSource(1); // averaged: through vtkBoundaryAwareNormals
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    view.Renderer->AddActor(actor);
+    vtkCamera* camera = view.Renderer->GetActiveCamera();
+    camera->SetFocalPoint(2.0, 1.0, 0.0); // [0, 4] x [-1, 3] at 30 pixels a unit
+    camera->SetPosition(2.0, 1.0, 10.0);
+    camera->SetParallelScale(kHeight / 2.0 / 30.0);
+    view.Window->Render();
+    std::map<vtkProp*, CellSet> found = Select(view.Renderer, cells, 0, 0, kWidth - 1, kHeight - 1);
+    const CellSet visible = Visible(mapper, true, 0, 0, kWidth - 1, kHeight - 1);
+    Print("composite", found[actor]);
+    CHECK(found[actor] == visible);
+    CellSet expected = Cells(1, { 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11 });
+    expected.insert({ 2, 1 }); // the strip, after the line
+    CHECK(found[actor] == expected);
+  }
+  return coretest::Finish();
+}
