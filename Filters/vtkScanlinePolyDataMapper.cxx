@@ -483,6 +483,7 @@ std::string vtkScanlinePolyDataMapper::GetLastKernel() const
 void vtkScanlinePolyDataMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->Compositor->ReleaseGraphicsResources(window);
+  this->SelectionCompositor->ReleaseGraphicsResources(window);
   this->Superclass::ReleaseGraphicsResources(window);
 }
 
