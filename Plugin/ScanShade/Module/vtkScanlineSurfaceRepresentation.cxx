@@ -27,6 +27,13 @@ vtkScanlineSurfaceRepresentation::vtkScanlineSurfaceRepresentation()
   this->LODMapper->Delete();
   this->Mapper = vtkScanlinePolyDataMapper::New();
   this->LODMapper = vtkScanlinePolyDataMapper::New();
+  // The arrays the superclass names on its own mapper, so that a selection needs no conversion.
+  for (vtkMapper* mapper : { this->Mapper, this->LODMapper })
+  {
+    Scanline(mapper)->SetProcessIdArrayName("vtkProcessId");
+    Scanline(mapper)->SetCompositeIdArrayName("vtkCompositeIndex");
+  }
+  this->SetArrayIdNames(nullptr, nullptr);
   this->SetupDefaults();
   this->Property->SetInterpolation(this->ShadingMode);
   Scanline(this->Mapper)->SetCompositeDataDisplayAttributes(this->Blocks);
@@ -64,6 +71,19 @@ int vtkScanlineSurfaceRepresentation::ProcessViewRequest(
     this->BlocksLODStale = false;
   }
   return 1;
+}
+
+void vtkScanlineSurfaceRepresentation::SetArrayIdNames(
+  const char* pointArray, const char* cellArray)
+{
+  for (vtkMapper* mapper : { this->Mapper, this->LODMapper })
+  {
+    if (vtkScanlinePolyDataMapper* scanline = Scanline(mapper))
+    {
+      scanline->SetPointIdArrayName(pointArray ? pointArray : "vtkOriginalPointIds");
+      scanline->SetCellIdArrayName(cellArray ? cellArray : "vtkOriginalCellIds");
+    }
+  }
 }
 
 void vtkScanlineSurfaceRepresentation::SetShadingMode(int mode)

@@ -42,10 +42,13 @@ public:
   /// striped (depth peeling) or not at all.
   void SetOpacity(double) override {}
 
-  /// Ignored: the CPU image carries no ids to select by (selection finds nothing here). The
-  /// superclass's takes its mapper for a vtkCompositePolyDataMapper2 unchecked: ParaView 5.11
-  /// calls it on every representation in a surface selection, which crashed.
-  void SetArrayIdNames(const char*, const char*) override {}
+  /// Forwarded to both mappers (defaults vtkOriginalPointIds and vtkOriginalCellIds, as the
+  /// superclass's), so that cell selection reports the ids ParaView expects. The superclass's is
+  /// not called: it takes its mapper for a vtkCompositePolyDataMapper2 unchecked (ParaView 5.11
+  /// calls it on every representation in a surface selection, which crashed). Cell selection
+  /// works as for Surface (the prop is registered for selection by the superclass's AddToView);
+  /// point selection finds nothing (see vtkScanlinePolyDataMapper).
+  void SetArrayIdNames(const char* pointArray, const char* cellArray) override;
 
   ///@{
   /// Forwarded to both mappers (see vtkScanlinePolyDataMapper).

@@ -100,13 +100,80 @@ check(np.array_equal(rgb4, rgb3), "Opacity 0.5 draws the Phong image unchanged")
 display.Opacity = 1.0
 
 # Surface selection visits every representation's mapper for its id arrays: with the plugin
-# loaded it crashed pvbatch (ParaView 5.11 takes any geometry mapper for a composite one). The
-# GPU cone must be selectable, the Scanline sphere selects nothing and must not crash.
+# loaded it crashed pvbatch (ParaView 5.11 takes any geometry mapper for a composite one). It
+# must not crash, and must select something: ParaView hands the selection to the sphere, which
+# is hit too (the cone alone selected while the Scanline sphere drew no ids); which source gets
+# it is compared with a GPU Surface sphere below.
 SetActiveSource(cone)
 SelectSurfaceCells(Rectangle=[0, 0, 399, 299], View=view)
-selected = cone.GetSelectionInput(0)
-check(selected is not None, "surface selection in a view with a Scanline Surface")
+holders = [s is not None for s in (cone.GetSelectionInput(0), sphere.GetSelectionInput(0))]
+check(any(holders), "surface selection in a view with a Scanline Surface")
 ClearSelection(cone)
+ClearSelection(sphere)
+
+
+def selected_cells(source):
+    """The input cell ids of source's current selection (empty when nothing is selected)."""
+    selection = source.GetSelectionInput(0)
+    if selection is None:
+        return set()
+    extracted = ExtractSelection(Input=source, Selection=selection)
+    data = servermanager.Fetch(extracted)
+    Delete(extracted)
+    ids = data.GetCellData().GetArray("vtkOriginalCellIds") if data else None
+    return set(int(v) for v in vtk_to_numpy(ids)) if ids is not None else set()
+
+
+def select_sphere(rectangle):
+    SetActiveSource(sphere)
+    ClearSelection(sphere)
+    SelectSurfaceCells(Rectangle=rectangle, View=view)
+    cells = selected_cells(sphere)
+    ClearSelection(sphere)
+    return cells
+
+
+# Surface cell selection on the Scanline sphere selects what ParaView's GPU Surface selects for
+# the same sphere and camera: its front-facing cells over the whole view, the cells under a
+# small rectangle. Both sample pixel centres, so the sets agree exactly here; a sliver whose
+# footprint holds a pixel centre in one rasterizer and not the other (float rounding of its edge
+# on the GPU) would be the only cause of a difference.
+Hide(cone, view)
+Render(view)
+whole = [0, 0, 399, 299]
+part = [180, 120, 230, 170]
+scanline_whole = select_sphere(whole)
+scanline_part = select_sphere(part)
+display.SetRepresentationType("Surface")
+Render(view)
+Show(cone, view)
+Render(view)
+SetActiveSource(cone)
+SelectSurfaceCells(Rectangle=[0, 0, 399, 299], View=view)
+gpu_holders = [s is not None for s in (cone.GetSelectionInput(0), sphere.GetSelectionInput(0))]
+ClearSelection(cone)
+ClearSelection(sphere)
+check(holders == gpu_holders, "the selection goes where it goes with a GPU Surface sphere %s"
+      % gpu_holders)
+Hide(cone, view)
+Render(view)
+gpu_whole = select_sphere(whole)
+gpu_part = select_sphere(part)
+display.SetRepresentationType("Scanline Surface")
+Render(view)
+cells = sphere.GetDataInformation().GetNumberOfCells()
+print("Scanline selects %d of %d cells, GPU Surface %d; under the small rectangle %d and %d"
+      % (len(scanline_whole), cells, len(gpu_whole), len(scanline_part), len(gpu_part)))
+check(0 < len(scanline_whole) < cells, "Scanline Surface selection selects part of the sphere")
+check(all(0 <= c < cells for c in scanline_whole), "the selected cell ids are the sphere's")
+check(scanline_whole == gpu_whole,
+      "the whole view selects the GPU Surface's cells (differ: %s)"
+      % sorted(scanline_whole ^ gpu_whole))
+check(0 < len(scanline_part) < len(scanline_whole) and scanline_part == gpu_part,
+      "a small rectangle selects the GPU Surface's cells (differ: %s)"
+      % sorted(scanline_part ^ gpu_part))
+Show(cone, view)
+Render(view)
 
 # Block visibility (Properties > Blocks, BlockSelectors): a hidden block is not drawn. Until
 # the representation handed the visibilities to its mapper, every block was drawn.
