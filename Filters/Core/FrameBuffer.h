@@ -12,7 +12,7 @@ namespace scanshade
 
 /// The largest image the core accepts: 16384 x 16384 pixels. Rendering keeps 25 bytes per pixel
 /// (intensity, depth and mask here; the renderer's visibility buffer of nearness key, triangle id
-/// and two weights), so this is about 6.7 GB.
+/// and two weights), so this is about 6.7 GB (4 bytes a pixel more with triangle ids).
 constexpr std::size_t kMaxPixels = std::size_t(16384) * 16384;
 
 struct FrameBuffer
