@@ -15,7 +15,9 @@ import sys
 
 from paraview.simple import *
 from paraview.vtk.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkIOImage import vtkPNGReader
+
+import viewchecks
+from viewchecks import finish, screenshot, test_view
 
 plugin, outdir = sys.argv[1], sys.argv[2]
 session = "builtin"
@@ -24,31 +26,18 @@ if len(sys.argv) > 3:
     LoadPlugin(plugin, remote=True, ns=globals())
     session = "client-server"
 LoadPlugin(plugin, remote=False, ns=globals())
-failures = []
 
 
 def check(condition, message):
-    print(("ok   " if condition else "FAIL ") + "[%s] %s" % (session, message))
-    if not condition:
-        failures.append(message)
+    viewchecks.check(condition, "[%s] %s" % (session, message))
 
 
-def screenshot(name):
-    """Saves the view as <session>-<name>.png and returns its RGB pixels."""
-    path = os.path.join(outdir, "%s-%s.png" % (session, name))
-    SaveScreenshot(path, view, ImageResolution=[300, 200], TransparentBackground=0)
-    reader = vtkPNGReader()
-    reader.SetFileName(path)
-    reader.Update()
-    pixels = vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars())
-    return pixels.reshape(200, 300, -1)[:, :, :3].astype(int)
+def shot(name):
+    """Saves the view as <session>-<name>.png and returns its RGB pixels as ints."""
+    return screenshot(view, os.path.join(outdir, "%s-%s.png" % (session, name))).astype(int)
 
 
-view = CreateView("RenderView")
-view.ViewSize = [300, 200]
-view.OrientationAxesVisibility = 0
-view.Background = [0.2, 0.2, 0.3]
-view.UseColorPaletteForBackground = 0
+view = test_view(300, 200)
 sphere = Sphere(ThetaResolution=8, PhiResolution=8)
 display = Show(sphere, view)
 ColorBy(display, ("POINTS", None))
@@ -56,17 +45,17 @@ view.CameraPosition = [0.5, 0.8, 3.0]
 view.CameraFocalPoint = [0, 0, 0]
 view.CameraViewUp = [0, 1, 0]
 view.CameraViewAngle = 30
-gpu = screenshot("GpuSurface")
+gpu = shot("GpuSurface")
 
 display.SetRepresentationType("Scanline Surface")
 check(display.Representation == "Scanline Surface", "representation type is offered")
 display.ScanlineShadingMode = "Flat"
-flat = screenshot("ScanlineFlat")
+flat = shot("ScanlineFlat")
 grey = (flat[:, :, 0] == flat[:, :, 1]) & (flat[:, :, 1] == flat[:, :, 2]) & (flat[:, :, 0] > 20)
 check(grey.sum() > 5000, "the CPU image is drawn (%d grey pixels)" % grey.sum())
 check((flat != gpu).any(), "the Scanline Surface is not the GPU's Surface")
 display.ScanlineShadingMode = "Phong"
-phong = screenshot("ScanlinePhong")
+phong = shot("ScanlinePhong")
 check((phong != flat).any(), "Phong differs from flat")
 
 shade = ScanlineShade(Input=sphere, ImageSize=[64, 48], Shading="Gouraud")
@@ -82,7 +71,4 @@ mask = vtk_to_numpy(image.GetPointData().GetArray("Mask"))
 check(image.GetDimensions() == (64, 48, 1) and 200 < mask.sum() < 64 * 48,
       "the fetched image covers part of the frame (%d pixels)" % mask.sum())
 
-if failures:
-    print("%d check(s) failed" % len(failures))
-    sys.exit(1)
-print("all checks passed")
+finish()

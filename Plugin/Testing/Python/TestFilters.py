@@ -10,13 +10,8 @@ from paraview import servermanager as sm
 from paraview.vtk.util.numpy_support import vtk_to_numpy
 import numpy as np
 
-failures = []
+from viewchecks import check, finish
 
-
-def check(condition, message):
-    print(("ok   " if condition else "FAIL ") + message)
-    if not condition:
-        failures.append(message)
 
 
 LoadPlugin(sys.argv[1], ns=globals())
@@ -163,7 +158,4 @@ check(np.array_equal(vtk_to_numpy(sm.Fetch(flat).GetPointData().GetArray("Normal
                      vtk_to_numpy(sm.Fetch(plane).GetPointData().GetArray("Normals"))),
       "bump: scale 0 leaves the normals bit-identical")
 
-if failures:
-    print("%d check(s) failed" % len(failures))
-    sys.exit(1)
-print("all checks passed")
+finish()

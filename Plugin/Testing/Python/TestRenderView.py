@@ -14,35 +14,13 @@ import sys
 
 from paraview.simple import *
 from paraview.vtk.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkIOImage import vtkPNGReader
 import numpy as np
+
+from viewchecks import check, finish, screenshot, test_view
 
 plugin, scanshade, baseline, outdir = sys.argv[1:5]
 LoadPlugin(plugin, ns=globals())
-failures = []
-
-
-def check(condition, message):
-    print(("ok   " if condition else "FAIL ") + message)
-    if not condition:
-        failures.append(message)
-
-
-def screenshot(path):
-    """Saves the view at 400 x 300 to path and returns its RGB pixels, rows bottom up."""
-    SaveScreenshot(path, view, ImageResolution=[400, 300], TransparentBackground=0)
-    reader = vtkPNGReader()
-    reader.SetFileName(path)
-    reader.Update()
-    pixels = vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars())
-    return pixels.reshape(300, 400, -1)[:, :, :3]
-
-
-view = CreateView("RenderView")
-view.ViewSize = [400, 300]
-view.OrientationAxesVisibility = 0
-view.Background = [0.2, 0.2, 0.3]
-view.UseColorPaletteForBackground = 0
+view = test_view(400, 300)
 
 sphere = Sphere(ThetaResolution=12, PhiResolution=12)
 display = Show(sphere, view)
@@ -67,7 +45,7 @@ view.CameraViewAngle = 30
 Render(view)
 
 shot = os.path.join(outdir, "RenderViewScanlineSurface.png")
-rgb = screenshot(shot)
+rgb = screenshot(view, shot)
 rgb = rgb.astype(int)
 grey = (rgb[:, :, 0] == rgb[:, :, 1]) & (rgb[:, :, 1] == rgb[:, :, 2]) & (rgb[:, :, 0] > 20)
 orange = (rgb[:, :, 0] > rgb[:, :, 2] + 60)
@@ -78,7 +56,7 @@ check(orange.sum() > 500, "the GPU cone is drawn (%d pixels)" % orange.sum())
 Hide(sphere, view)
 Render(view)
 alone = os.path.join(outdir, "RenderViewConeAlone.png")
-rgb2 = screenshot(alone)
+rgb2 = screenshot(view, alone)
 orange_alone = (rgb2[:, :, 0].astype(int) > rgb2[:, :, 2].astype(int) + 60)
 check(orange.sum() < orange_alone.sum(), "the sphere hides part of the cone (%d < %d pixels)"
       % (orange.sum(), orange_alone.sum()))
@@ -88,14 +66,14 @@ Show(sphere, view)
 display.ScanlineShadingMode = "Phong"
 Render(view)
 phong = os.path.join(outdir, "RenderViewPhong.png")
-rgb3 = screenshot(phong)
+rgb3 = screenshot(view, phong)
 check(np.any(rgb3 != rgb), "Phong and Gouraud differ in the view")
 
 # Opacity is ignored, as documented: the sphere stays opaque and drawn (below 1 it went to the
 # translucent passes and came out striped or vanished).
 display.Opacity = 0.5
 translucent = os.path.join(outdir, "RenderViewScanlineSurface-opacity.png")
-rgb4 = screenshot(translucent)
+rgb4 = screenshot(view, translucent)
 check(np.array_equal(rgb4, rgb3), "Opacity 0.5 draws the Phong image unchanged")
 display.Opacity = 1.0
 
@@ -198,22 +176,22 @@ def sphere_pixels(rgb):
     return grey[:, :200].sum(), grey[:, 200:].sum()
 
 
-both = sphere_pixels(screenshot(os.path.join(outdir, "RenderViewBlocks.png")))
+both = sphere_pixels(screenshot(view, os.path.join(outdir, "RenderViewBlocks.png")))
 check(both[0] > 2000 and both[1] > 2000, "both blocks drawn (%d, %d pixels)" % both)
 group_display.BlockSelectors = ["/Root/Left"]  # blocks are named after the inputs
-hidden = screenshot(os.path.join(outdir, "RenderViewBlocksHidden.png"))
+hidden = screenshot(view, os.path.join(outdir, "RenderViewBlocksHidden.png"))
 check(sphere_pixels(hidden) == (both[0], 0),
       "the hidden block is not drawn (%d, %d pixels)" % sphere_pixels(hidden))
 Hide(group, view)
 alone_display = Show(left, view)
 ColorBy(alone_display, ("POINTS", None))
 alone_display.SetRepresentationType("Scanline Surface")
-alone = screenshot(os.path.join(outdir, "RenderViewBlocksAlone.png"))
+alone = screenshot(view, os.path.join(outdir, "RenderViewBlocksAlone.png"))
 check(np.array_equal(hidden, alone), "the visible block is drawn as the dataset alone is")
 Hide(left, view)
 Show(group, view)
 group_display.BlockSelectors = ["/Root"]
-check(sphere_pixels(screenshot(os.path.join(outdir, "RenderViewBlocksShown.png"))) == both,
+check(sphere_pixels(screenshot(view, os.path.join(outdir, "RenderViewBlocksShown.png"))) == both,
       "the block shown again is drawn again")
 
 if os.environ.get("SCANSHADE_REGENERATE_BASELINES"):
@@ -226,7 +204,4 @@ else:
     print(result.stdout.strip(), result.stderr.strip())
     check(result.returncode == 0, "screenshot matches " + baseline)
 
-if failures:
-    print("%d check(s) failed" % len(failures))
-    sys.exit(1)
-print("all checks passed")
+finish()
