@@ -67,6 +67,16 @@ if(SCANSHADE_MPIEXEC)
         -P "${CMAKE_CURRENT_SOURCE_DIR}/RunMPICompare.cmake")
     set_tests_properties(ParaView.MPI.Ranks${ranks} PROPERTIES PROCESSORS 2 TIMEOUT 180)
   endforeach()
+  if(SCANSHADE_XVFB_RUN)
+    add_test(NAME ParaView.MPI.View
+      COMMAND "${SCANSHADE_XVFB_TEST}" -s "-screen 0 1280x1024x24"
+        "${CMAKE_COMMAND}"
+        "-DMPIEXEC=${SCANSHADE_MPIEXEC}" "-DPVBATCH=${SCANSHADE_PVBATCH}"
+        "-DSCRIPT=${scripts}/TestMPIView.py" "-DPLUGIN=${plugin_file}"
+        "-DSCANSHADE=$<TARGET_FILE:scanshade>" "-DOUT=${out}/mpi-view" -DRANKS=2
+        -P "${CMAKE_CURRENT_SOURCE_DIR}/RunMPIView.cmake")
+    set_tests_properties(ParaView.MPI.View PROPERTIES PROCESSORS 2 TIMEOUT 180)
+  endif()
 endif()
 
 # `cmake --install` puts the plugin in <prefix>/<libdir>/paraview-5.11/plugins/ScanShade and it
@@ -77,13 +87,13 @@ add_test(NAME ParaView.Install
     "-DPLUGIN_SUBDIR=${CMAKE_INSTALL_LIBDIR}/${scanshade_plugin_subdir}/ScanShade"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/RunInstall.cmake")
 
-foreach(test ParaView.RenderView ParaView.GUI ParaView.ClientServer)
+foreach(test ParaView.RenderView ParaView.GUI ParaView.ClientServer ParaView.MPI.View)
   if(TEST ${test})
     set_property(TEST ${test} PROPERTY RESOURCE_LOCK xvfb) # one xvfb-run -a at a time
   endif()
 endforeach()
 foreach(test ParaView.Filters ParaView.AutoLoad ParaView.RenderView ParaView.GUI
-    ParaView.ClientServer ParaView.MPI.Ranks2 ParaView.MPI.Ranks3 ParaView.Install)
+    ParaView.ClientServer ParaView.MPI.View ParaView.MPI.Ranks2 ParaView.MPI.Ranks3 ParaView.Install)
   if(TEST ${test})
     set_property(TEST ${test} APPEND PROPERTY ENVIRONMENT ${test_env})
     set_property(TEST ${test} APPEND PROPERTY LABELS "paraview")
