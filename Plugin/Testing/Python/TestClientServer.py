@@ -7,8 +7,8 @@ usage: pvpython TestClientServer.py PLUGIN.so OUTDIR PORT   (client-server)
 Saves client-server-<name>.png or builtin-<name>.png in OUTDIR: a coarse sphere as Scanline
 Surface, flat and Phong; RunClientServer.sh requires the two sessions' screenshots to be
 identical. Here, in either session: the representation is offered, the CPU image is drawn (grey
-pixels, flat facets differ from Phong) and differs from the GPU's Surface, and the filter's image
-comes back to the client with its arrays.
+pixels, flat facets differ from Phong) and differs from the GPU's Surface, a cell selection
+selects the GPU Surface's cells, and the filter's image comes back to the client with its arrays.
 """
 import os
 import sys
@@ -17,7 +17,7 @@ from paraview.simple import *
 from paraview.vtk.util.numpy_support import vtk_to_numpy
 
 import viewchecks
-from viewchecks import finish, screenshot, test_view
+from viewchecks import finish, screenshot, select_cells, test_view
 
 plugin, outdir = sys.argv[1], sys.argv[2]
 session = "builtin"
@@ -57,6 +57,16 @@ check((flat != gpu).any(), "the Scanline Surface is not the GPU's Surface")
 display.ScanlineShadingMode = "Phong"
 phong = shot("ScanlinePhong")
 check((phong != flat).any(), "Phong differs from flat")
+# Cell selection, rendered where the data is: the GPU Surface's cells for the same camera.
+whole = [0, 0, 299, 199]
+scanline_cells = select_cells(sphere, view, whole)
+display.SetRepresentationType("Surface")
+gpu_cells = select_cells(sphere, view, whole)
+display.SetRepresentationType("Scanline Surface")
+check(0 < len(scanline_cells) < sphere.GetDataInformation().GetNumberOfCells() and
+      scanline_cells == gpu_cells,
+      "cell selection selects the GPU Surface's %d cells (%d; differ: %s)"
+      % (len(gpu_cells), len(scanline_cells), sorted(scanline_cells ^ gpu_cells)))
 
 shade = ScanlineShade(Input=sphere, ImageSize=[64, 48], Shading="Gouraud")
 shade.UpdatePipeline()

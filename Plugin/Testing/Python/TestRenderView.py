@@ -16,7 +16,7 @@ from paraview.simple import *
 from paraview.vtk.util.numpy_support import vtk_to_numpy
 import numpy as np
 
-from viewchecks import check, finish, screenshot, test_view
+from viewchecks import check, finish, screenshot, select_cells, test_view
 
 plugin, scanshade, baseline, outdir = sys.argv[1:5]
 LoadPlugin(plugin, ns=globals())
@@ -90,25 +90,8 @@ ClearSelection(cone)
 ClearSelection(sphere)
 
 
-def selected_cells(source):
-    """The input cell ids of source's current selection (empty when nothing is selected)."""
-    selection = source.GetSelectionInput(0)
-    if selection is None:
-        return set()
-    extracted = ExtractSelection(Input=source, Selection=selection)
-    data = servermanager.Fetch(extracted)
-    Delete(extracted)
-    ids = data.GetCellData().GetArray("vtkOriginalCellIds") if data else None
-    return set(int(v) for v in vtk_to_numpy(ids)) if ids is not None else set()
-
-
 def select_sphere(rectangle):
-    SetActiveSource(sphere)
-    ClearSelection(sphere)
-    SelectSurfaceCells(Rectangle=rectangle, View=view)
-    cells = selected_cells(sphere)
-    ClearSelection(sphere)
-    return cells
+    return select_cells(sphere, view, rectangle)
 
 
 # Surface cell selection on the Scanline sphere selects what ParaView's GPU Surface selects for

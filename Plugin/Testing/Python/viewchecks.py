@@ -5,7 +5,9 @@ sys.path).
 """
 import sys
 
-from paraview.simple import CreateView, SaveScreenshot
+from paraview import servermanager
+from paraview.simple import (ClearSelection, CreateView, Delete, ExtractSelection,
+                              SaveScreenshot, SelectSurfaceCells, SetActiveSource)
 from paraview.vtk.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOImage import vtkPNGReader
 
@@ -46,3 +48,21 @@ def screenshot(view, path):
     reader.Update()
     pixels = vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars())
     return pixels.reshape(height, width, -1)[:, :, :3]
+
+
+def select_cells(source, view, rectangle):
+    """The input cell ids (vtkOriginalCellIds) that a surface cell selection of the view's
+    rectangle [x0, y0, x1, y1] selects in source; the selection is cleared again."""
+    SetActiveSource(source)
+    ClearSelection(source)
+    SelectSurfaceCells(Rectangle=rectangle, View=view)
+    selection = source.GetSelectionInput(0)
+    cells = set()
+    if selection is not None:
+        extracted = ExtractSelection(Input=source, Selection=selection)
+        data = servermanager.Fetch(extracted)
+        Delete(extracted)
+        ids = data.GetCellData().GetArray("vtkOriginalCellIds") if data else None
+        cells = set(int(v) for v in vtk_to_numpy(ids)) if ids is not None else set()
+    ClearSelection(source)
+    return cells
