@@ -183,7 +183,7 @@ bool vtkScanlinePolyDataMapper::Render(
   {
     key = { double(size[0]), double(size[1]), double(this->Bridge->GetMeshGeneration()),
       double(this->GetMTime()), double(settings.Mode), double(settings.Interpolate),
-      double(settings.BackfaceCulling) };
+      double(settings.BackfaceCulling), double(settings.FrontfaceCulling) };
     for (int column = 0; column < 4; ++column)
     {
       for (int row = 0; row < 4; ++row)

@@ -7,9 +7,9 @@
  * creates lights automatically, as vtkRenderer does by default and ParaView's views do not), the
  * actor's matrix and vtkProperty -- Interpolation (VTK_FLAT, VTK_GOURAUD, VTK_PHONG; PBR is shaded
  * as Phong), Ambient, Diffuse, Specular, SpecularPower, their colours reduced to Rec. 709
- * luminance, BackfaceCulling, FrontfaceCulling -- and the renderer's ambient colour and two-sided
- * lighting, and renders a monochrome image on the CPU with the same render path as
- * vtkScanlineShade.
+ * luminance, BackfaceCulling and FrontfaceCulling (with both on, back faces only, as VTK culls)
+ * -- and the renderer's ambient colour and two-sided lighting, and renders a monochrome image on
+ * the CPU with the same render path as vtkScanlineShade.
  *
  * RenderImage() does that without any OpenGL context and returns the vtkImageData (point
  * arrays Intensity, Depth, Mask; see vtkScanlineShade). Inside a live vtkRenderWindow,

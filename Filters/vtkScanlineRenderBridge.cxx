@@ -868,7 +868,8 @@ bool ConvertActor(vtkRenderer* renderer, vtkActor* actor, const AttenuationOverr
   settings.Background = static_cast<float>(Luminance(renderer->GetBackground()));
   settings.TwoSidedLighting = renderer->GetTwoSidedLighting() != 0;
   settings.BackfaceCulling = property->GetBackfaceCulling() != 0;
-  settings.FrontfaceCulling = property->GetFrontfaceCulling() != 0;
+  // As vtkOpenGLProperty culls: with both on, back faces only.
+  settings.FrontfaceCulling = property->GetFrontfaceCulling() != 0 && !settings.BackfaceCulling;
   return true;
 }
 

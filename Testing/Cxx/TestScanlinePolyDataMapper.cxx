@@ -245,7 +245,7 @@ int main(int argc, char* argv[])
     actor->SetMapper(mapper);
 
     // The property's face culling: front faces culled show the sphere's far side, farther at
-    // the image's centre; both culled, nothing.
+    // the image's centre; both on, back faces only, as vtkOpenGLProperty culls.
     auto centreDepth = [&]()
     {
       vtkImageData* culled = mapper->RenderImage(renderer, actor);
@@ -256,11 +256,11 @@ int main(int argc, char* argv[])
     property->FrontfaceCullingOn();
     const double farDepth = centreDepth();
     property->BackfaceCullingOn();
-    const double noDepth = centreDepth();
+    const double bothDepth = centreDepth();
     property->FrontfaceCullingOff();
     property->BackfaceCullingOff();
     CHECK(nearDepth > 2.0 && nearDepth < 3.0 && farDepth > 3.0 && farDepth < 4.0);
-    CHECK(std::isinf(noDepth));
+    CHECK(bothDepth == nearDepth);
   }
   else
   {

@@ -236,6 +236,30 @@ int main()
     CHECK(!found[cubeActor].empty());
     view.Renderer->RemoveActor(cubeActor);
 
+    // The property's culling, changed between two selections with no render in between: the
+    // ids of the last selection are not reused. The plane faces the camera, so front-face
+    // culling leaves nothing to select, and with both on only back faces are culled, as the
+    // OpenGL mapper culls.
+    for (vtkActor* each : { actor.GetPointer(), gpuActor.GetPointer() })
+    {
+      each->GetProperty()->FrontfaceCullingOn();
+    }
+    found = Select(view.Renderer, cells, 0, 0, kWidth - 1, kHeight - 1);
+    CHECK(found.count(actor) == 0);
+    CHECK(Select(gpuView.Renderer, cells, 0, 0, kWidth - 1, kHeight - 1).count(gpuActor) == 0);
+    for (vtkActor* each : { actor.GetPointer(), gpuActor.GetPointer() })
+    {
+      each->GetProperty()->BackfaceCullingOn();
+    }
+    found = Select(view.Renderer, cells, 0, 0, kWidth - 1, kHeight - 1);
+    CHECK(found[actor].size() == 12);
+    CHECK(Select(gpuView.Renderer, cells, 0, 0, kWidth - 1, kHeight - 1)[gpuActor].size() == 12);
+    for (vtkActor* each : { actor.GetPointer(), gpuActor.GetPointer() })
+    {
+      each->GetProperty()->FrontfaceCullingOff();
+      each->GetProperty()->BackfaceCullingOff();
+    }
+
     // Point selection is not supported: nothing, and no crash.
     found =
       Select(view.Renderer, vtkDataObject::FIELD_ASSOCIATION_POINTS, 0, 0, kWidth - 1, kHeight - 1);

@@ -50,19 +50,25 @@ def screenshot(view, path):
     return pixels.reshape(height, width, -1)[:, :, :3]
 
 
-def select_cells(source, view, rectangle):
-    """The input cell ids (vtkOriginalCellIds) that a surface cell selection of the view's
-    rectangle [x0, y0, x1, y1] selects in source; the selection is cleared again."""
+def select_cell_ids(source, view, rectangle):
+    """The input cell ids (vtkOriginalCellIds, sorted, one per selected cell: under MPI each
+    piece numbers its own cells) that a surface cell selection of the view's rectangle
+    [x0, y0, x1, y1] selects in source; the selection is cleared again."""
     SetActiveSource(source)
     ClearSelection(source)
     SelectSurfaceCells(Rectangle=rectangle, View=view)
     selection = source.GetSelectionInput(0)
-    cells = set()
+    cells = []
     if selection is not None:
         extracted = ExtractSelection(Input=source, Selection=selection)
         data = servermanager.Fetch(extracted)
         Delete(extracted)
         ids = data.GetCellData().GetArray("vtkOriginalCellIds") if data else None
-        cells = set(int(v) for v in vtk_to_numpy(ids)) if ids is not None else set()
+        cells = sorted(int(v) for v in vtk_to_numpy(ids)) if ids is not None else []
     ClearSelection(source)
     return cells
+
+
+def select_cells(source, view, rectangle):
+    """select_cell_ids as a set."""
+    return set(select_cell_ids(source, view, rectangle))
