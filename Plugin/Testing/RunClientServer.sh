@@ -26,6 +26,8 @@ done
 [ -n "$pid" ] || exit 1
 status=0
 "$pvpython" "$script" "$plugin" "$out" "$port" || status=1
+# A client that failed before it connected leaves the server waiting for one: end it.
+[ $status -eq 0 ] || kill $pid 2>/dev/null
 wait $pid 2>/dev/null; pid=
 # The server's log on failure: xvfb-test.sh retries when it shows that the X server failed.
 [ $status -eq 0 ] || cat "$out/pvserver.log"

@@ -38,9 +38,14 @@ def shot(name):
 
 
 view = test_view(300, 200)
+if session == "client-server":
+    # Below ParaView's 20 MB threshold the geometry is sent to the client and drawn there: render
+    # on the server, as for real data, so that its representation draws and its image travels.
+    view.RemoteRenderThreshold = 0
 sphere = Sphere(ThetaResolution=8, PhiResolution=8)
 display = Show(sphere, view)
 ColorBy(display, ("POINTS", None))
+Render(view)  # the first Render resets the camera: before the camera is set, in both sessions
 view.CameraPosition = [0.5, 0.8, 3.0]
 view.CameraFocalPoint = [0, 0, 0]
 view.CameraViewUp = [0, 1, 0]
@@ -49,6 +54,10 @@ gpu = shot("GpuSurface")
 
 display.SetRepresentationType("Scanline Surface")
 check(display.Representation == "Scanline Surface", "representation type is offered")
+if session == "client-server":
+    Render(view)
+    check(view.GetClientSideObject().GetUseDistributedRenderingForRender(),
+          "the server renders the view")
 display.ScanlineShadingMode = "Flat"
 flat = shot("ScanlineFlat")
 grey = (flat[:, :, 0] == flat[:, :, 1]) & (flat[:, :, 1] == flat[:, :, 2]) & (flat[:, :, 0] > 20)
