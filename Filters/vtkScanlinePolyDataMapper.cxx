@@ -228,13 +228,23 @@ bool vtkScanlinePolyDataMapper::GetSelectionCell(
 
 namespace
 {
-// A one-component array of the data's cell (or point) data with one value per cell (point).
-vtkDataArray* SelectionArray(vtkDataSetAttributes* attributes, const char* name, vtkIdType count)
+// A one-component integer array of the data's cell (or point) data with one value per cell
+// (point): ids in floats would be rounded past 2^24. VTK's mappers take a composite-index
+// array only as unsigned int (compositeOnly), and so does this one.
+vtkDataArray* SelectionArray(
+  vtkDataSetAttributes* attributes, const char* name, vtkIdType count, bool compositeOnly = false)
 {
   vtkDataArray* array = name && attributes ? attributes->GetArray(name) : nullptr;
-  return array && array->GetNumberOfComponents() == 1 && array->GetNumberOfTuples() == count
-    ? array
-    : nullptr;
+  if (!array || array->GetNumberOfComponents() != 1 || array->GetNumberOfTuples() != count)
+  {
+    return nullptr;
+  }
+  const int type = array->GetDataType();
+  const bool integer = type == VTK_CHAR || type == VTK_SIGNED_CHAR || type == VTK_UNSIGNED_CHAR ||
+    type == VTK_SHORT || type == VTK_UNSIGNED_SHORT || type == VTK_INT ||
+    type == VTK_UNSIGNED_INT || type == VTK_LONG || type == VTK_UNSIGNED_LONG ||
+    type == VTK_LONG_LONG || type == VTK_UNSIGNED_LONG_LONG || type == VTK_ID_TYPE;
+  return (compositeOnly ? type == VTK_UNSIGNED_INT : integer) ? array : nullptr;
 }
 
 // The 24-bit value vtkHardwareSelector reads back from a colour it handed out.
@@ -317,7 +327,8 @@ void vtkScanlinePolyDataMapper::RenderSelectionPass(
     const vtkIdType cells = data->GetNumberOfCells();
     arrays[k].Data = data;
     arrays[k].CellIds = SelectionArray(data->GetCellData(), this->CellIdArrayName, cells);
-    arrays[k].Composite = SelectionArray(data->GetCellData(), this->CompositeIdArrayName, cells);
+    arrays[k].Composite =
+      SelectionArray(data->GetCellData(), this->CompositeIdArrayName, cells, true);
     arrays[k].CellProcess = SelectionArray(data->GetCellData(), this->ProcessIdArrayName, cells);
     arrays[k].PointProcess =
       SelectionArray(data->GetPointData(), this->ProcessIdArrayName, data->GetNumberOfPoints());
@@ -428,6 +439,9 @@ void vtkScanlinePolyDataMapper::RenderSelectionPass(
     double coefficients[4] = { projection->GetElement(2, 2), projection->GetElement(2, 3),
       projection->GetElement(3, 2), projection->GetElement(3, 3) };
     this->SelectionCompositor->Draw(renderer, this->SelectionImage, coefficients);
+    // Let go of the frame's depth: held here, it would keep the next frame from rendering into
+    // its own arrays (the bridge never writes an array someone else holds), and cost a copy.
+    this->SelectionImage->GetPointData()->RemoveArray("Depth");
   }
   selector->EndRenderProp();
 }

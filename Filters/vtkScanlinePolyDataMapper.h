@@ -138,7 +138,8 @@ public:
   ///@{
   /// Arrays hardware selection reports instead of a cell's own index, its leaf's flat index and
   /// the selector's process id, where a leaf has them (default none): an integer cell-data array
-  /// of cell ids (ParaView: vtkOriginalCellIds), one of composite indices (vtkCompositeIndex),
+  /// of cell ids (ParaView: vtkOriginalCellIds), an unsigned int one of composite indices
+  /// (vtkCompositeIndex; other types are ignored, as VTK's mappers ignore them),
   /// and a point- or cell-data array of process ids (vtkProcessId; a cell takes its first
   /// point's), used only with the selector's UseProcessIdFromData. PointIdArrayName is kept for
   /// ParaView's sake; point selection is not supported.

@@ -483,6 +483,20 @@ private:
         }
       }
     }
+    // The ghost flags decide which cells are drawn: one per cell, or the input is refused.
+    vtkDataArray* ghosts = input->GetCellData()->GetArray(vtkDataSetAttributes::GhostArrayName());
+    if (ghosts &&
+      (!vtkUnsignedCharArray::SafeDownCast(ghosts) || ghosts->GetNumberOfComponents() != 1 ||
+        ghosts->GetNumberOfTuples() < input->GetNumberOfCells()))
+    {
+      std::ostringstream message;
+      message << "the ghost array " << vtkDataSetAttributes::GhostArrayName() << " has "
+              << ghosts->GetNumberOfTuples() << " tuples of " << ghosts->GetNumberOfComponents()
+              << " " << ghosts->GetDataTypeAsString() << "; expected one unsigned char per cell ("
+              << input->GetNumberOfCells() << ")";
+      this->Error = message.str();
+      return false;
+    }
     return true;
   }
 
@@ -534,7 +548,7 @@ private:
       input->GetCellData()->GetArray(vtkDataSetAttributes::GhostArrayName()));
     if (ghosts && ghosts->GetNumberOfTuples() < input->GetNumberOfCells())
     {
-      ghosts = nullptr; // short (validation refuses it first): never read past its end
+      ghosts = nullptr; // CheckPointsAndIds refuses it; never read past its end all the same
     }
     auto hidden = [ghosts](vtkIdType id)
     {
@@ -736,20 +750,7 @@ bool ForEachVisibleLeaf(vtkDataObject* input, vtkCompositeDataDisplayAttributes*
       }
       return true;
     }
-    if (auto* composite = vtkCompositeDataSet::SafeDownCast(node))
-    {
-      // Not a tree (AMR): its leaves, under this node's visibility alone.
-      auto it = vtkSmartPointer<vtkCompositeDataIterator>::Take(composite->NewIterator());
-      for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-      {
-        auto* leaf = vtkPolyData::SafeDownCast(it->GetCurrentDataObject());
-        if (leaf && visible && !visit(leaf, it->GetCurrentFlatIndex()))
-        {
-          return false;
-        }
-      }
-      return true;
-    }
+    // Any other composite is AMR, whose leaves are image data: nothing to draw.
     auto* leaf = vtkPolyData::SafeDownCast(node);
     return !leaf || !visible || visit(leaf, flatIndex);
   };

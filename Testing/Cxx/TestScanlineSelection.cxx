@@ -17,10 +17,12 @@
 #include <vtkCubeSource.h>
 #include <vtkHardwareSelector.h>
 #include <vtkIdTypeArray.h>
+#include <vtkImageData.h>
 #include <vtkInformation.h>
 #include <vtkMultiBlockDataSet.h>
 #include <vtkNew.h>
 #include <vtkPlaneSource.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
@@ -220,6 +222,14 @@ int main()
       }
       CHECK(gpu[gpuActor] == expectedGpu);
     }
+
+    // After the selections the next frame renders into the arrays of the one before: a
+    // selection does not keep the frame's depth (the bridge never writes an array someone else
+    // holds, so it would allocate and write a whole new frame).
+    vtkDataArray* depthBefore = mapper->GetOutputImage()->GetPointData()->GetArray("Depth");
+    view.Window->Render();
+    CHECK(
+      depthBefore && mapper->GetOutputImage()->GetPointData()->GetArray("Depth") == depthBefore);
 
     // A GPU cube in front of the left half hides those quads; it is selected itself.
     vtkNew<vtkCubeSource> cube;

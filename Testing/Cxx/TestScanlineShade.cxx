@@ -364,6 +364,21 @@ int main()
     shortNormals->GetPointData()->GetNormals()->SetNumberOfTuples(5);
     ExpectRejected(shortNormals, "normals of the wrong length");
 
+    // A ghost array decides which cells are drawn: one flag short, or of another type, is
+    // refused (it was read past its end, or ignored).
+    for (bool wrongType : { false, true })
+    {
+      vtkSmartPointer<vtkPolyData> ghosted = Sphere(0.0, 8);
+      vtkSmartPointer<vtkDataArray> ghosts = wrongType
+        ? vtkSmartPointer<vtkDataArray>(vtkSmartPointer<vtkFloatArray>::New())
+        : vtkSmartPointer<vtkDataArray>(vtkSmartPointer<vtkUnsignedCharArray>::New());
+      ghosts->SetName(vtkDataSetAttributes::GhostArrayName());
+      ghosts->SetNumberOfTuples(ghosted->GetNumberOfCells() - (wrongType ? 0 : 1));
+      ghosts->Fill(0.0);
+      ghosted->GetCellData()->AddArray(ghosts);
+      ExpectRejected(ghosted, wrongType ? "a float ghost array" : "a ghost array one short");
+    }
+
     ExpectRejected(Sphere(0.0, 8), "an image of 0 x 10", 0, 10);
     ExpectRejected(Sphere(0.0, 8), "an image beyond the cap", 20000, 20000);
 
