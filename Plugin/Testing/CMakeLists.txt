@@ -64,6 +64,11 @@ if(SCANSHADE_MPIEXEC)
         "-DMPIEXEC=${SCANSHADE_MPIEXEC}" "-DPVBATCH=${SCANSHADE_PVBATCH}"
         "-DSCRIPT=${scripts}/TestMPIShade.py" "-DPLUGIN=${plugin_file}"
         "-DSCANSHADE=$<TARGET_FILE:scanshade>" "-DOUT=${out}/mpi${ranks}" "-DRANKS=${ranks}"
+        # Averaged normals over one level of ghost cells are the 1-rank ones, in the filter
+        # (ghosts-*) or from Boundary-Aware Normals (normals-*); without ghosts, seams.
+        -DEXT=vti
+        "-DSAME=flat,gouraud,phong,ghosts-gouraud,ghosts-phong,normals-gouraud,normals-phong"
+        -DDIFFERENT=seams-gouraud,seams-phong
         -P "${CMAKE_CURRENT_SOURCE_DIR}/RunMPICompare.cmake")
     set_tests_properties(ParaView.MPI.Ranks${ranks} PROPERTIES PROCESSORS 2 TIMEOUT 180)
   endforeach()
@@ -74,7 +79,9 @@ if(SCANSHADE_MPIEXEC)
         "-DMPIEXEC=${SCANSHADE_MPIEXEC}" "-DPVBATCH=${SCANSHADE_PVBATCH}"
         "-DSCRIPT=${scripts}/TestMPIView.py" "-DPLUGIN=${plugin_file}"
         "-DSCANSHADE=$<TARGET_FILE:scanshade>" "-DOUT=${out}/mpi-view" -DRANKS=2
-        -P "${CMAKE_CURRENT_SOURCE_DIR}/RunMPIView.cmake")
+        # Normals averaged upstream over the ghost cells match; the mapper's own show seams.
+        -DEXT=png -DSAME=upstream -DDIFFERENT=mapper
+        -P "${CMAKE_CURRENT_SOURCE_DIR}/RunMPICompare.cmake")
     set_tests_properties(ParaView.MPI.View PROPERTIES PROCESSORS 2 TIMEOUT 180)
   endif()
 endif()

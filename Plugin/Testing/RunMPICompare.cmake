@@ -1,5 +1,10 @@
-# ParaView.MPI.RanksN: Scanline Shade over N ranks equals 1 rank, bit for bit.
+# ParaView.MPI.*: a pvbatch script over N ranks against 1 rank. Runs SCRIPT on 1 and on RANKS
+# ranks (it writes OUT/ranks<n>-<name>.<EXT>), then requires each image named in SAME to be the
+# 1-rank one bit for bit, and each named in DIFFERENT to differ: those show what the first
+# comparison can tell (seams where ghost cells are missing).
 # -DMPIEXEC=... -DPVBATCH=... -DSCRIPT=... -DPLUGIN=... -DSCANSHADE=... -DOUT=... -DRANKS=N
+# -DEXT=vti|png -DSAME=a,b,... -DDIFFERENT=c,d,...
+cmake_policy(SET CMP0057 NEW) # if(... IN_LIST ...)
 file(REMOVE_RECURSE "${OUT}")
 file(MAKE_DIRECTORY "${OUT}")
 foreach(ranks 1 ${RANKS})
@@ -11,22 +16,15 @@ foreach(ranks 1 ${RANKS})
     message(FATAL_ERROR "pvbatch on ${ranks} rank(s) failed: ${result}")
   endif()
 endforeach()
-# Averaged normals with one level of ghost cells are the 1-rank normals, in the filter
-# (ghosts-<mode>) or from Boundary-Aware Normals (normals-<mode>).
-foreach(mode flat gouraud phong ghosts-gouraud ghosts-phong normals-gouraud normals-phong)
+string(REPLACE "," ";" same "${SAME}")
+string(REPLACE "," ";" different "${DIFFERENT}")
+foreach(name IN LISTS same different)
   execute_process(
-    COMMAND "${SCANSHADE}" compare --exact "${OUT}/ranks${RANKS}-${mode}.vti" "${OUT}/ranks1-${mode}.vti"
-    RESULT_VARIABLE result)
-  if(NOT result EQUAL 0)
-    message(FATAL_ERROR "${mode}: the ${RANKS}-rank image differs from the 1-rank image")
-  endif()
-endforeach()
-# Without ghost cells the seams show: the comparison above can tell.
-foreach(mode seams-gouraud seams-phong)
-  execute_process(
-    COMMAND "${SCANSHADE}" compare --exact "${OUT}/ranks${RANKS}-${mode}.vti" "${OUT}/ranks1-${mode}.vti"
-    RESULT_VARIABLE result OUTPUT_QUIET)
-  if(NOT result EQUAL 1)
-    message(FATAL_ERROR "${mode}: without ghost cells the ${RANKS}-rank image should differ")
+    COMMAND "${SCANSHADE}" compare --exact "${OUT}/ranks${RANKS}-${name}.${EXT}" "${OUT}/ranks1-${name}.${EXT}"
+    RESULT_VARIABLE result OUTPUT_VARIABLE output)
+  if(name IN_LIST same AND NOT result EQUAL 0)
+    message(FATAL_ERROR "${name}: the ${RANKS}-rank image differs from the 1-rank one\n${output}")
+  elseif(name IN_LIST different AND NOT result EQUAL 1)
+    message(FATAL_ERROR "${name}: the ${RANKS}-rank image should differ from the 1-rank one")
   endif()
 endforeach()
