@@ -222,6 +222,8 @@ struct vtkBoundaryAwareNormals::Internals
   bool MatchEdges();
   void BuildOpenMesh();
   void ComputeFaceGeometry();
+  void LooseOnlyNormals(
+    vtkDataArray* points, const std::vector<Index>& surfaces, float* normals) const;
   void OrientOutwards();
   void ReleaseScratch();
 
@@ -914,6 +916,70 @@ void vtkBoundaryAwareNormals::Internals::ComputeFaceGeometry()
 }
 
 //------------------------------------------------------------------------------
+// A point that only loose polygons use has no surface in the half-edge mesh (surfaces[p] == 0)
+// and would keep a zero normal: lit by the ambient term alone in Gouraud shading, a dark corner
+// where vtkCleanPolyData turned a quad into (0,1,2,2). It takes its loose polygons' area vectors
+// summed (area-weighted whatever the Weighting: a repeated corner has no angle), in the output's
+// winding, normalised. Points a mesh face uses keep their surface's normal: joining a loose
+// polygon there could turn it (see CollectFaces). Serial: loose polygons are rare, and the sums
+// are allocated only when one has such a point.
+void vtkBoundaryAwareNormals::Internals::LooseOnlyNormals(
+  vtkDataArray* points, const std::vector<Index>& surfaces, float* normals) const
+{
+  std::vector<Vec3> sums;
+  const Index numFaces = this->NumberOfFaces();
+  for (Index f = 0; f < numFaces; ++f)
+  {
+    if (this->FaceMesh[f] >= 0)
+    {
+      continue;
+    }
+    const Index* corners = this->Corners.data() + this->FaceOffsets[f];
+    const int size = static_cast<int>(this->FaceOffsets[f + 1] - this->FaceOffsets[f]);
+    auto looseOnly = [&](int i) { return surfaces[corners[i]] == 0; };
+    bool any = false;
+    for (int i = 0; i < size && !any; ++i)
+    {
+      any = looseOnly(i);
+    }
+    if (!any)
+    {
+      continue;
+    }
+    const Vec3 area = PolygonAreaVector(size,
+      [&](int i)
+      {
+        double x[3];
+        points->GetTuple(corners[this->FaceFlip[f] ? (size - i) % size : i], x);
+        return Vec3(x[0], x[1], x[2]);
+      });
+    if (sums.empty())
+    {
+      sums.assign(static_cast<std::size_t>(this->NumberOfInputPoints), Vec3(0.0, 0.0, 0.0));
+    }
+    for (int i = 0; i < size; ++i)
+    {
+      // A repeated corner adds the polygon once.
+      if (looseOnly(i) && std::find(corners, corners + i, corners[i]) == corners + i)
+      {
+        sums[corners[i]] += area;
+      }
+    }
+  }
+  for (std::size_t p = 0; p < sums.size(); ++p)
+  {
+    if (surfaces[p] == 0)
+    {
+      const Vec3 n = SafeNormalize(sums[p]); // zero stays zero
+      for (int k = 0; k < 3; ++k)
+      {
+        normals[3 * p + k] = static_cast<float>(n[k]);
+      }
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
 // Outward orientation by the sign of each connected component's volume (divergence theorem):
 // exact for closed surfaces whatever their shape, unlike vtkPolyDataNormals' leftmost-point rule
 // which needs the extreme point's faces to be well-shaped. A reversed component simply gets its
@@ -1286,6 +1352,7 @@ int vtkBoundaryAwareNormals::RequestData(
         worker.Compute(VH(static_cast<int>(v)), ids, emit, halfedgeOutput.get());
       }
     });
+  mesh.LooseOnlyNormals(input->GetPoints()->GetData(), surfaces, nrm);
   this->UpdateProgress(0.8);
 
   // Points and point data: the input's first, in order, then the duplicates.

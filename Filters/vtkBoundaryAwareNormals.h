@@ -78,7 +78,10 @@
  *
  * Robustness: zero-area and collinear faces contribute nothing (never NaN); a surface at a vertex
  * whose weighted sum is zero falls back to the normal of one of its faces; a polygon with fewer
- * than three points or a repeated point is kept in the output but takes no part in the normals;
+ * than three points or a repeated point (such as vtkCleanPolyData leaves, (0,1,2,2)) is kept in
+ * the output but takes no part in the surfaces' normals: a point that only such polygons use
+ * takes their normals summed by area and normalised (zero if they have none), as
+ * vtkPolyDataNormals gives every point of a polygon its normal;
  * NaN or infinite coordinates, cells referencing missing points and point or cell arrays shorter
  * than the points or cells give vtkErrorMacro and an empty output (see ValidatePolyData()). An
  * input without polygons or triangle strips (only points, vertices or lines) has no facet to take

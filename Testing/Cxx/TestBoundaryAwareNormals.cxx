@@ -835,6 +835,43 @@ void TestRobustness()
       CHECK(Norm(n3) == 0.0 || std::fabs(Norm(n3) - 1.0) < 1e-6, "point 3: |n| = %g", Norm(n3));
     }
   }
+  // A quad with a repeated corner, (0,1,2,2), as vtkCleanPolyData leaves one: point 1 belongs to
+  // it alone and takes its normal (it kept (0,0,0), and Gouraud lit that corner by the ambient
+  // term only). Points of good faces keep theirs; a reversed loose polygon on the same points
+  // cancels, and a loose polygon without area leaves its points' zero normals.
+  {
+    auto in = MakeMesh({ { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, { 4, 0, 0 },
+                         { 5, 0, 0 }, { 5, 1, 0 }, { 7, 0, 0 }, { 8, 0, 0 } },
+      { { 0, 1, 2, 2 }, { 0, 2, 3 }, { 4, 5, 5, 6 }, { 6, 5, 5, 4 }, { 7, 8, 8 } });
+    for (int w = vtkBoundaryAwareNormals::UNWEIGHTED; w <= vtkBoundaryAwareNormals::ANGLE; ++w)
+    {
+      for (bool autoOrient : { false, true })
+      {
+        int errors = 0;
+        auto out = Run(
+          in,
+          [&](vtkBoundaryAwareNormals* f)
+          {
+            f->SetWeighting(w);
+            f->SetAutoOrient(autoOrient);
+          },
+          &errors);
+        CHECK(errors == 0 && out->GetNumberOfPoints() == 9, "weighting %d: %d errors, %lld points",
+          w, errors, (long long)out->GetNumberOfPoints());
+        for (vtkIdType id : { 0, 1, 2, 3 })
+        {
+          CHECK(PointNormal(out, id) == Vec({ 0, 0, 1 }), "weighting %d: point %lld (%g,%g,%g)", w,
+            (long long)id, PointNormal(out, id)[0], PointNormal(out, id)[1],
+            PointNormal(out, id)[2]);
+        }
+        for (vtkIdType id : { 4, 5, 6, 7, 8 })
+        {
+          CHECK(PointNormal(out, id) == Vec({ 0, 0, 0 }), "weighting %d: point %lld not zero", w,
+            (long long)id);
+        }
+      }
+    }
+  }
   // Tiny triangles, whose area vector's squared length underflows (|n|^2 about 1e-320 and
   // 1e-400): unit normals, +z, whatever the weighting (the fuzzer found 1.0008 long ones).
   for (double side : { 1e-80, 1e-100 })
