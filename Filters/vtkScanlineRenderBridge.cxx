@@ -907,27 +907,6 @@ std::size_t RenderBridge::LeafOf(std::size_t triangle) const
   return after == this->Leaves.begin() ? 0 : std::size_t(after - this->Leaves.begin()) - 1;
 }
 
-bool RenderBridge::GetBounds(double bounds[6]) const
-{
-  if (this->Mesh.Points.empty())
-  {
-    return false;
-  }
-  glm::dvec3 low = this->Mesh.Points.front();
-  glm::dvec3 high = low;
-  for (const glm::dvec3& p : this->Mesh.Points)
-  {
-    low = glm::min(low, p);
-    high = glm::max(high, p);
-  }
-  for (int k = 0; k < 3; ++k)
-  {
-    bounds[2 * k] = low[k];
-    bounds[2 * k + 1] = high[k];
-  }
-  return true;
-}
-
 namespace
 {
 

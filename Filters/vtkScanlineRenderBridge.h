@@ -168,9 +168,6 @@ public:
   /// Changes whenever UpdateMesh rebuilds the mesh (not when it finds it up to date).
   std::uint64_t GetMeshGeneration() const { return this->MeshGeneration; }
 
-  /// Bounds of the mesh's points; false when it has none.
-  bool GetBounds(double bounds[6]) const;
-
   /// Renders the current mesh into image, in place: its Intensity (active scalars), Depth and
   /// Mask point arrays are the memory the renderer writes, so a frame is never copied. The
   /// arrays of the last frame are reused while nothing but the bridge and image holds them; an

@@ -2,6 +2,7 @@
 
 #include "vtkScanlineRenderBridge.h"
 
+#include <vtkBoundingBox.h>
 #include <vtkCamera.h>
 #include <vtkCompositeDataSet.h>
 #include <vtkImageData.h>
@@ -10,6 +11,8 @@
 #include <vtkLight.h>
 #include <vtkLightCollection.h>
 #include <vtkObjectFactory.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 #include <vtkStreamingDemandDrivenPipeline.h>
 
@@ -113,6 +116,28 @@ int vtkScanlineShade::RequestUpdateExtent(
   return 1;
 }
 
+bool vtkScanlineShade::InputPointBounds(vtkDataObject* input, double bounds[6])
+{
+  vtkBoundingBox box;
+  scanshade::ForEachVisibleLeaf(input, nullptr,
+    [&box](vtkPolyData* leaf, unsigned int)
+    {
+      if (leaf->GetPoints() && leaf->GetNumberOfPoints() > 0)
+      {
+        double leafBounds[6];
+        leaf->GetPoints()->GetBounds(leafBounds);
+        box.AddBounds(leafBounds);
+      }
+      return true;
+    });
+  if (!box.IsValid())
+  {
+    return false;
+  }
+  box.GetBounds(bounds);
+  return true;
+}
+
 int vtkScanlineShade::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -146,7 +171,7 @@ bool vtkScanlineShade::Render(vtkDataObject* input, vtkImageData* bumpMap, vtkIm
   {
     camera = vtkSmartPointer<vtkCamera>::New();
     double bounds[6];
-    if (this->Bridge->GetBounds(bounds))
+    if (vtkScanlineShade::InputPointBounds(input, bounds))
     {
       scanshade::ResetCamera(camera, bounds, aspect);
     }

@@ -215,6 +215,11 @@ protected:
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
+  /// Bounds of every point of input's vtkPolyData leaves, those no cell uses included (as
+  /// vtkPolyData::GetBounds counts them): the automatic camera's, whichever points the mesh of
+  /// a shading mode keeps. False when there is no point.
+  static bool InputPointBounds(vtkDataObject* input, double bounds[6]);
+
   int ImageSize[2] = { 512, 512 };
   vtkCamera* Camera = nullptr;
   vtkLightCollection* Lights = nullptr;

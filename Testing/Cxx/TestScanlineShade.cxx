@@ -24,6 +24,7 @@
 #include <vtkTexturedSphereSource.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <functional>
@@ -566,6 +567,48 @@ int main()
     shortArray->GetPointData()->AddArray(shortH);
     ExpectRejected(shortArray, "a short height array", 32, 32,
       [](vtkScanlineShade* s) { s->SetBumpArrayName("h"); });
+  }
+
+  // The automatic camera frames every input point, those no cell uses too (as vtkPolyData's
+  // bounds count them), whatever the mode keeps: face normals build their own points, and
+  // framed only the quad. All three modes and normal sources then cover the same pixels.
+  {
+    vtkNew<vtkPolyData> quad;
+    vtkNew<vtkPoints> points;
+    for (const auto& p : { std::array<double, 3>{ 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 },
+           { 0.5, 0.5, 0.5 } })
+      points->InsertNextPoint(p.data());
+    vtkNew<vtkCellArray> polys;
+    const vtkIdType corners[4] = { 0, 1, 2, 3 };
+    polys->InsertNextCell(4, corners);
+    quad->SetPoints(points);
+    quad->SetPolys(polys);
+    vtkSmartPointer<vtkImageData> first;
+    for (int mode : { VTK_FLAT, VTK_GOURAUD, VTK_PHONG })
+      for (int source : { vtkScanlineShade::NORMALS_INPUT, vtkScanlineShade::NORMALS_AVERAGED,
+             vtkScanlineShade::NORMALS_FACE })
+      {
+        vtkNew<vtkScanlineShade> shade;
+        Configure(shade);
+        shade->SetShadingMode(mode);
+        shade->SetNormalsSource(source);
+        shade->SetInputData(quad);
+        shade->Update();
+        vtkImageData* image = shade->GetOutput();
+        std::cerr << "mode " << mode << ", normals " << source << ": " << CountMask(image)
+                  << " pixels covered\n";
+        CHECK(CountMask(image) > 500);
+        if (!first)
+        {
+          first = image;
+          continue;
+        }
+        vtkDataArray* depth = image->GetPointData()->GetArray("Depth");
+        vtkDataArray* firstDepth = first->GetPointData()->GetArray("Depth");
+        CHECK(depth && firstDepth &&
+          std::memcmp(depth->GetVoidPointer(0), firstDepth->GetVoidPointer(0),
+            depth->GetDataSize() * depth->GetDataTypeSize()) == 0);
+      }
   }
 
   return coretest::Finish();

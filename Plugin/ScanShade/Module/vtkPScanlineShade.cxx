@@ -2,8 +2,6 @@
 
 #include <vtkCamera.h>
 #include <vtkCommunicator.h>
-#include <vtkCompositeDataIterator.h>
-#include <vtkCompositeDataSet.h>
 #include <vtkDataArray.h>
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
@@ -14,15 +12,11 @@
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
-#include <vtkPointSet.h>
-#include <vtkPoints.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 #include <vtkStreamingDemandDrivenPipeline.h>
 #include <vtkUnsignedCharArray.h>
 
-#include <algorithm>
-#include <limits>
 #include <vector>
 
 vtkStandardNewMacro(vtkPScanlineShade);
@@ -87,38 +81,17 @@ int vtkPScanlineShade::RequestUpdateExtent(
 
 bool vtkPScanlineShade::GlobalBounds(vtkDataObject* input, double bounds[6])
 {
-  // The serial filter resets its camera on the bounds of all input points (not only those
-  // used by cells); the same here, reduced over the ranks with min/max (exact in double).
-  double local[6] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
-    -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX }; // lows then highs
-  auto add = [&local](vtkPointSet* set)
+  // The serial filter's bounds (every point of the polydata leaves, see InputPointBounds),
+  // reduced over the ranks with min/max (exact in double). A rank without points sends the
+  // empty box, lows above highs, which min and max leave out.
+  double local[6];
+  if (!vtkScanlineShade::InputPointBounds(input, local))
   {
-    if (!set || !set->GetPoints() || set->GetNumberOfPoints() == 0)
-    {
-      return;
-    }
-    double b[6];
-    set->GetPoints()->GetBounds(b);
-    for (int k = 0; k < 3; ++k)
-    {
-      local[k] = std::min(local[k], b[2 * k]);
-      local[3 + k] = std::max(local[3 + k], b[2 * k + 1]);
-    }
-  };
-  if (auto* composite = vtkCompositeDataSet::SafeDownCast(input))
-  {
-    auto it = vtkSmartPointer<vtkCompositeDataIterator>::Take(composite->NewIterator());
-    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-    {
-      add(vtkPointSet::SafeDownCast(it->GetCurrentDataObject()));
-    }
+    local[0] = local[2] = local[4] = VTK_DOUBLE_MAX;
+    local[1] = local[3] = local[5] = -VTK_DOUBLE_MAX;
   }
-  else
-  {
-    add(vtkPointSet::SafeDownCast(input));
-  }
-  double lows[3] = { local[0], local[1], local[2] };
-  double highs[3] = { local[3], local[4], local[5] };
+  double lows[3] = { local[0], local[2], local[4] };
+  double highs[3] = { local[1], local[3], local[5] };
   double globalLows[3] = { lows[0], lows[1], lows[2] };
   double globalHighs[3] = { highs[0], highs[1], highs[2] };
   if (this->Controller && this->Controller->GetNumberOfProcesses() > 1)
