@@ -264,7 +264,7 @@ void vtkScanlineDepthCompositor::RenderQuad(
 
   ostate->vtkglEnable(GL_DEPTH_TEST);
   ostate->vtkglDepthFunc(GL_LEQUAL);
-  ostate->vtkglDepthMask(GL_TRUE);
+  ostate->vtkglDepthMask(this->DepthWrites ? GL_TRUE : GL_FALSE);
   ostate->vtkglDisable(GL_BLEND);
   ostate->vtkglDisable(GL_CULL_FACE);
 
@@ -318,5 +318,6 @@ void vtkScanlineDepthCompositor::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Texture: " << this->Texture->GetWidth() << "x" << this->Texture->GetHeight()
      << " (handle " << this->Texture->GetHandle() << ")\n";
   os << indent << "EncodedIds: " << this->EncodedIds << "\n";
+  os << indent << "DepthWrites: " << this->DepthWrites << "\n";
   os << indent << "QuadHelper: " << (this->QuadHelper ? "created" : "none") << "\n";
 }

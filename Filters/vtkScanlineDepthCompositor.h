@@ -20,9 +20,9 @@
  * {P22, P23, P32, P33} are the coefficients passed to Draw() (taken from
  * vtkCamera::GetProjectionTransformMatrix(aspect, -1, 1)). The window depth is computed on the
  * CPU in double precision, clamped to [0, 1] and uploaded together with the intensity in a single
- * two-component 32-bit float texture. The depth test (GL_LEQUAL) and depth writes are enabled
- * while drawing, so the result composites by depth with everything else. Uncovered pixels
- * (Mask 0) are discarded: their colour and depth stay untouched.
+ * two-component 32-bit float texture. The depth test (GL_LEQUAL) and depth writes (see DepthWrites)
+ * are enabled while drawing, so the result composites by depth with everything else. Uncovered
+ * pixels (Mask 0) are discarded: their colour and depth stay untouched.
  *
  * The image is drawn as a quad over the current GL viewport, which during RenderPiece is where
  * the renderer's other actors are drawn: the renderer's tiled viewport in the window
@@ -95,6 +95,15 @@ public:
   vtkBooleanMacro(EncodedIds, bool);
   ///@}
 
+  ///@{
+  /// Write the depth of covered pixels (default on). Off, the depth test still applies but the
+  /// depth buffer is left as it was, as VTK's OpenGL mappers draw the points of a point
+  /// selection's passes (glDepthMask(GL_FALSE)).
+  vtkSetMacro(DepthWrites, bool);
+  vtkGetMacro(DepthWrites, bool);
+  vtkBooleanMacro(DepthWrites, bool);
+  ///@}
+
 protected:
   vtkScanlineDepthCompositor();
   ~vtkScanlineDepthCompositor() override;
@@ -123,6 +132,7 @@ protected:
   vtkWeakPointer<vtkOpenGLRenderWindow> Context; // window the GL resources belong to
   std::vector<float> TexelData;                  // CPU staging buffer, RG interleaved
   bool EncodedIds = false;
+  bool DepthWrites = true;
 
 private:
   vtkScanlineDepthCompositor(const vtkScanlineDepthCompositor&) = delete;
