@@ -1,4 +1,5 @@
 #include "vtkScanlineRenderBridge.h"
+#include "vtkScanlineDepthCompositor.h"
 
 #include "vtkBoundaryAwareNormals.h"
 #include "vtkBumpNormals.h"
@@ -900,6 +901,139 @@ void GetStageMilliseconds(const RenderStats& stats, double milliseconds[4])
   milliseconds[3] = stats.ShadingMs;
 }
 
+namespace
+{
+// The eye-space distance along the view direction whose window depth (0.5 * z_ndc + 0.5,
+// vtkScanlineDepthCompositor::ComputeWindowDepth) is windowDepth: the inverse of z_ndc =
+// (P22 z + P23) / (P32 z + P33) at z = -distance.
+float EyeDistance(double windowDepth, const double c[4])
+{
+  const double ndc = 2.0 * windowDepth - 1.0;
+  const double denominator = ndc * c[2] - c[0];
+  return denominator != 0.0 ? static_cast<float>(-(c[1] - ndc * c[3]) / denominator) : 0.0f;
+}
+} // namespace
+
+void RenderBridge::ClaimPoints(const float* depth, int width, int height,
+  const double zNdcCoefficients[4], double windowShift, int pointSize,
+  std::vector<std::uint32_t>& claims, std::vector<ClaimedPoint>& points) const
+{
+  claims.assign(std::size_t(width) * std::size_t(height), kNoClaim);
+  points.clear();
+  const glm::dmat4 modelToClip = this->LastView.WorldToClip * this->LastModel;
+  const bool identityModel = this->LastModel == glm::dmat4(1.0);
+  // A square point of side s at window (x, y) covers the pixels whose centre c has
+  // x - s/2 <= c < x + s/2 (and so in y): s pixels a side wherever it lands.
+  const double half = 0.5 * pointSize;
+  std::vector<unsigned char> drawn;
+  std::vector<unsigned char> visited;
+  vtkNew<vtkIdList> cellPoints;
+  // The last point drawn over a pixel (and passing the depth test there) is the one it shows:
+  // walking the draw order backwards, the first claim of a pixel is final, and each point needs
+  // looking at once, at its last occurrence (all its occurrences cover the same pixels at the
+  // same depth).
+  for (std::size_t k = this->Leaves.size(); k-- > 0;)
+  {
+    vtkPolyData* data = this->Leaves[k].Data;
+    if (!data)
+    {
+      continue;
+    }
+    const vtkIdType cellCount = data->GetNumberOfCells();
+    const std::size_t first = this->Leaves[k].FirstTriangle;
+    const std::size_t end =
+      k + 1 < this->Leaves.size() ? this->Leaves[k + 1].FirstTriangle : this->TriangleCells.size();
+    drawn.assign(std::size_t(cellCount), 0); // the cells that gave triangles
+    for (std::size_t t = first; t < end; ++t)
+    {
+      const vtkIdType cell = this->TriangleCells[t];
+      if (cell >= 0 && cell < cellCount)
+      {
+        drawn[std::size_t(cell)] = 1;
+      }
+    }
+    visited.assign(std::size_t(data->GetNumberOfPoints()), 0);
+    auto claim = [&](vtkIdType id)
+    {
+      if (id < 0 || std::size_t(id) >= visited.size() || visited[std::size_t(id)])
+      {
+        return;
+      }
+      visited[std::size_t(id)] = 1;
+      double p[3];
+      data->GetPoint(id, p);
+      const glm::dvec4 point(p[0], p[1], p[2], 1.0);
+      const glm::dvec4 clip = modelToClip * point;
+      // OpenGL discards a point whose vertex is outside the clip volume.
+      if (!(clip.w > 0.0) || !(std::abs(clip.x) <= clip.w) || !(std::abs(clip.y) <= clip.w) ||
+        !(std::abs(clip.z) <= clip.w))
+      {
+        return;
+      }
+      const glm::dvec3 world =
+        identityModel ? glm::dvec3(point) : glm::dvec3(this->LastModel * point);
+      // Compared in window depth, as OpenGL compares, through the conversion the compositor
+      // draws the surface's depth with; OpenGL clamps the shifted depth to [0, 1].
+      const double distance =
+        glm::dot(world - this->LastView.Position, this->LastView.ViewDirection);
+      const double shifted = std::max(0.0,
+        vtkScanlineDepthCompositor::ComputeWindowDepth(distance, zNdcCoefficients) - windowShift);
+      // Window coordinates as the rasterizer computes them (pixel (i, j) covers [i, i+1)).
+      const double inverseW = 1.0 / clip.w;
+      // OpenGL snaps window coordinates to its sub-pixel grid (GL_SUBPIXEL_BITS, 8 on Mesa's
+      // llvmpipe) before rasterizing: where a square's edge falls decides between pixels.
+      const auto snap = [](double v) { return std::floor(v * 256.0 + 0.5) / 256.0; };
+      const glm::dvec2 window(snap((clip.x * inverseW * 0.5 + 0.5) * width),
+        snap((clip.y * inverseW * 0.5 + 0.5) * height));
+      const int x0 = std::max(0, static_cast<int>(std::ceil(window.x - half - 0.5)));
+      const int x1 = std::min(width - 1, static_cast<int>(std::ceil(window.x + half - 0.5)) - 1);
+      const int y0 = std::max(0, static_cast<int>(std::ceil(window.y - half - 0.5)));
+      const int y1 = std::min(height - 1, static_cast<int>(std::ceil(window.y + half - 0.5)) - 1);
+      const auto index = static_cast<std::uint32_t>(points.size());
+      bool shown = false;
+      for (int y = y0; y <= y1; ++y)
+      {
+        for (int x = x0; x <= x1; ++x)
+        {
+          const std::size_t pixel = std::size_t(y) * std::size_t(width) + std::size_t(x);
+          if (claims[pixel] == kNoClaim &&
+            shifted <= vtkScanlineDepthCompositor::ComputeWindowDepth(
+                         double(depth[pixel]), zNdcCoefficients))
+          {
+            claims[pixel] = index;
+            shown = true;
+          }
+        }
+      }
+      if (shown)
+      {
+        points.push_back(
+          { static_cast<std::uint32_t>(k), id, EyeDistance(shifted, zNdcCoefficients) });
+      }
+    };
+    // vtkPolyData numbers verts, lines, polygons, then strips; the last drawn first.
+    const vtkIdType polysStart = data->GetNumberOfVerts() + data->GetNumberOfLines();
+    const vtkIdType stripsStart = polysStart + data->GetNumberOfPolys();
+    for (const auto& cells : { std::make_pair(data->GetStrips(), stripsStart),
+           std::make_pair(data->GetPolys(), polysStart) })
+    {
+      for (vtkIdType c = cells.first->GetNumberOfCells(); c-- > 0;)
+      {
+        const vtkIdType cell = cells.second + c;
+        if (cell >= cellCount || !drawn[std::size_t(cell)])
+        {
+          continue;
+        }
+        cells.first->GetCellAtId(c, cellPoints);
+        for (vtkIdType j = cellPoints->GetNumberOfIds(); j-- > 0;)
+        {
+          claim(cellPoints->GetId(j));
+        }
+      }
+    }
+  }
+}
+
 std::size_t RenderBridge::LeafOf(std::size_t triangle) const
 {
   const auto after = std::upper_bound(this->Leaves.begin(), this->Leaves.end(), triangle,
@@ -963,6 +1097,8 @@ bool RenderBridge::Render(
     return false;
   }
   scene.Mesh = &this->Mesh;
+  this->LastView = scene.View;
+  this->LastModel = scene.ModelMatrix;
   // ParaView's VTK defaults to the Sequential backend although STDThread is compiled in.
   const char* backend = vtkSMPTools::GetBackend();
   const std::string useBackend =

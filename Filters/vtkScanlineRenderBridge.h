@@ -168,6 +168,30 @@ public:
   /// Changes whenever UpdateMesh rebuilds the mesh (not when it finds it up to date).
   std::uint64_t GetMeshGeneration() const { return this->MeshGeneration; }
 
+  /// A source point of a leaf that a point selection shows in at least one pixel: the leaf's
+  /// index in GetSourceLeaves(), the point's id in the leaf's vtkPolyData and the eye-space
+  /// distance whose window depth is the point's, shifted as it is drawn.
+  struct ClaimedPoint
+  {
+    std::uint32_t Leaf;
+    vtkIdType Point;
+    float Depth;
+  };
+  static constexpr std::uint32_t kNoClaim = 0xffffffffu;
+  /// What the point passes of a hardware point selection show in the pixels of the last
+  /// render (width x height, its Depth in depth: eye-space distance, +inf on background), as
+  /// VTK 9.2's OpenGL mappers draw them: every point of the drawn cells (polygons, strips) as a
+  /// square of pointSize pixels at the window depth of its vertex less windowShift,
+  /// depth-tested (less or equal) against the window depth of the surface (both through
+  /// vtkScanlineDepthCompositor::ComputeWindowDepth with zNdcCoefficients) without writing
+  /// depth, so that the point drawn last wins a pixel. Cells are drawn in the order of the
+  /// leaves and of their cells, each cell's points in order; a point whose vertex is outside the
+  /// clip volume is not drawn. claims gets, per pixel, the index in points of the point shown,
+  /// kNoClaim where none is. Projects with the camera and model matrix of the last render.
+  void ClaimPoints(const float* depth, int width, int height, const double zNdcCoefficients[4],
+    double windowShift, int pointSize, std::vector<std::uint32_t>& claims,
+    std::vector<ClaimedPoint>& points) const;
+
   /// Renders the current mesh into image, in place: its Intensity (active scalars), Depth and
   /// Mask point arrays are the memory the renderer writes, so a frame is never copied. The
   /// arrays of the last frame are reused while nothing but the bridge and image holds them; an
@@ -200,6 +224,9 @@ private:
   bool MeshValid = false;
   Renderer Core;
   FrameBuffer Frame;
+  // The projection of the last render, for ClaimPoints.
+  Camera LastView;
+  glm::dmat4 LastModel{ 1.0 };
   RenderStats Stats;
   // The output arrays of the last frame, reused while no one else holds them.
   vtkSmartPointer<vtkFloatArray> KeptIntensity;
