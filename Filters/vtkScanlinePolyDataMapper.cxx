@@ -20,6 +20,7 @@
 #include <vtkInformation.h>
 #include <vtkMath.h>
 #include <vtkMatrix4x4.h>
+#include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkOpenGLRenderWindow.h>
 #include <vtkPointData.h>
@@ -31,8 +32,18 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <cmath>
+#include <cstdint>
+#include <limits>
 
 vtkStandardNewMacro(vtkScanlinePolyDataMapper);
+
+struct vtkScanlinePolyDataMapper::PointSelection
+{
+  std::vector<double> Key; // the frame's ids key and the depth conversion
+  std::vector<std::uint32_t> Claims;
+  std::vector<scanshade::RenderBridge::ClaimedPoint> Points;
+  vtkNew<vtkFloatArray> Depth;
+};
 
 vtkScanlinePolyDataMapper::vtkScanlinePolyDataMapper()
   : Bridge(new scanshade::RenderBridge)
@@ -263,10 +274,10 @@ unsigned int ColorCode(const float color[3])
 void vtkScanlinePolyDataMapper::RenderSelectionPass(
   vtkRenderer* renderer, vtkActor* actor, vtkHardwareSelector* selector)
 {
-  // Point selection is not supported. Drawing nothing, not even in the actor pass, keeps the
-  // prop from being hit: the point passes' black would read as point 0.
+  const bool pointPicking =
+    selector->GetFieldAssociation() == vtkDataObject::FIELD_ASSOCIATION_POINTS;
   if (!this->DrawInWindow || !vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow()) ||
-    selector->GetFieldAssociation() != vtkDataObject::FIELD_ASSOCIATION_CELLS)
+    (!pointPicking && selector->GetFieldAssociation() != vtkDataObject::FIELD_ASSOCIATION_CELLS))
   {
     return;
   }
@@ -301,8 +312,11 @@ void vtkScanlinePolyDataMapper::RenderSelectionPass(
     selector->GetUseProcessIdFromData() && this->ProcessIdArrayName;
   const bool drawn = pass == vtkHardwareSelector::ACTOR_PASS ||
     pass == vtkHardwareSelector::COMPOSITE_INDEX_PASS ||
-    pass == vtkHardwareSelector::PROCESS_PASS || pass == vtkHardwareSelector::CELL_ID_LOW24 ||
-    pass == vtkHardwareSelector::CELL_ID_HIGH24;
+    pass == vtkHardwareSelector::PROCESS_PASS ||
+    (pointPicking ? pass == vtkHardwareSelector::POINT_ID_LOW24 ||
+          pass == vtkHardwareSelector::POINT_ID_HIGH24
+                  : pass == vtkHardwareSelector::CELL_ID_LOW24 ||
+          pass == vtkHardwareSelector::CELL_ID_HIGH24);
   const bool composite =
     vtkCompositeDataSet::SafeDownCast(this->GetInputDataObject(0, 0)) != nullptr;
 
@@ -311,6 +325,7 @@ void vtkScanlinePolyDataMapper::RenderSelectionPass(
   {
     vtkPolyData* Data = nullptr;
     vtkDataArray* CellIds = nullptr;
+    vtkDataArray* PointIds = nullptr;
     vtkDataArray* Composite = nullptr;
     vtkDataArray* CellProcess = nullptr;
     vtkDataArray* PointProcess = nullptr;
@@ -327,6 +342,8 @@ void vtkScanlinePolyDataMapper::RenderSelectionPass(
     const vtkIdType cells = data->GetNumberOfCells();
     arrays[k].Data = data;
     arrays[k].CellIds = SelectionArray(data->GetCellData(), this->CellIdArrayName, cells);
+    arrays[k].PointIds =
+      SelectionArray(data->GetPointData(), this->PointIdArrayName, data->GetNumberOfPoints());
     arrays[k].Composite =
       SelectionArray(data->GetCellData(), this->CompositeIdArrayName, cells, true);
     arrays[k].CellProcess = SelectionArray(data->GetCellData(), this->ProcessIdArrayName, cells);
@@ -411,18 +428,127 @@ void vtkScanlinePolyDataMapper::RenderSelectionPass(
   mask->SetNumberOfTuples(pixels);
   float* codeOut = codes->GetPointer(0);
   unsigned char* maskOut = mask->GetPointer(0);
-  unsigned int lastTriangle = 0xffffffffu;
-  long long lastCode = -1;
-  for (vtkIdType p = 0; p < pixels; ++p)
+  if (pointPicking)
   {
-    const unsigned int triangle = ids[p];
-    if (triangle != lastTriangle)
+    // VTK 9.2's vtkOpenGLPolyDataMapper (vtkCompositePolyDataMapper2 likewise) draws every
+    // pass of a point selection, the actor, composite and process passes too, as GL_POINTS:
+    // RenderPieceDraw sets the point size to GetPointPickingPrimitiveSize(), 6 pixels for the
+    // points of polygons and strips (2 for verts, 4 for lines, which this mapper does not draw).
+    // vtkOpenGLHardwareSelector::BeginSelection first renders the scene normally ("render
+    // normally to set the zbuffer") and keeps that depth (PreserveDepthBufferOn); the points
+    // are depth-tested against it (GL_LEQUAL) without writing depth (RenderPieceStart:
+    // glDepthMask(GL_FALSE)), so the point drawn last shows where several pass. What lets a
+    // point pass over its own surface is GetCoincidentParameters' "hardware picking always
+    // offset due to saved zbuffer": offset -= 2, which the fragment shader of VTK 9.2 applies
+    // as gl_FragDepth = gl_FragCoord.z + cFactor * cscale + 1.0 * cOffset / 65000 (cscale, the
+    // depth slope, is 0 over a point): a point is moved 2/65000 of the depth range towards
+    // the camera. So a pixel of a point's 6 x 6 square shows the point if its window depth less
+    // 2/65000 is not behind the surface's there. The surface here is this frame's Depth, the one
+    // BeginSelection's render composited; the CPU decides which point each pixel shows, and
+    // the codes are drawn at the points' shifted depths, depth-tested but not written, so that
+    // other actors still hide them as they hide VTK's.
+    const int pointSize = 6;
+    const double windowShift = 2.0 / 65000.0;
+    vtkMatrix4x4* projection = renderer->GetActiveCamera()->GetProjectionTransformMatrix(
+      double(size[0]) / size[1], -1.0, 1.0);
+    const double zNdc[4] = { projection->GetElement(2, 2), projection->GetElement(2, 3),
+      projection->GetElement(3, 2), projection->GetElement(3, 3) };
+    if (!this->Points)
     {
-      lastTriangle = triangle;
-      lastCode = triangle == 0xffffffffu ? -1 : codeOf(triangle);
+      this->Points.reset(new PointSelection);
+      this->Points->Depth->SetName("Depth");
     }
-    codeOut[p] = lastCode >= 0 ? static_cast<float>(lastCode) : 0.0f; // below 2^24: exact
-    maskOut[p] = lastCode >= 0;
+    PointSelection& selection = *this->Points;
+    std::vector<double> key = this->IdsKey;
+    key.insert(key.end(), zNdc, zNdc + 4);
+    if (key != selection.Key)
+    {
+      this->Bridge->ClaimPoints(vtkFloatArray::SafeDownCast(depth)->GetPointer(0), size[0], size[1],
+        zNdc, windowShift, pointSize, selection.Claims, selection.Points);
+      selection.Key = key;
+    }
+    // Each shown point's code once: what VTK's ProcessSelectorPixelBuffers reports for it, its
+    // PointIdArrayName value or its id, its process id from the point data; and the maximum
+    // point id as VTK's UpdateMaximumPointCellIds takes it (the points' count, the array's
+    // range), which decides whether the high 24 bits need a pass.
+    std::vector<long long> pointCodes(selection.Points.size(), -1);
+    vtkIdType maxPoint = -1;
+    for (const auto& leaf : arrays)
+    {
+      if (leaf.Data)
+      {
+        maxPoint = std::max(maxPoint, leaf.Data->GetNumberOfPoints() - 1);
+        if (leaf.PointIds)
+        {
+          maxPoint = std::max(maxPoint, static_cast<vtkIdType>(leaf.PointIds->GetRange()[1]));
+        }
+      }
+    }
+    for (std::size_t k = 0; k < selection.Points.size(); ++k)
+    {
+      const auto& shown = selection.Points[k];
+      const LeafArrays& a = arrays[shown.Leaf];
+      const vtkIdType point =
+        a.PointIds ? static_cast<vtkIdType>(a.PointIds->GetComponent(shown.Point, 0)) : shown.Point;
+      switch (pass)
+      {
+        case vtkHardwareSelector::ACTOR_PASS:
+          pointCodes[k] = propCode;
+          break;
+        case vtkHardwareSelector::COMPOSITE_INDEX_PASS:
+          pointCodes[k] = composite ? leaves[shown.Leaf].FlatIndex : 1u;
+          break;
+        case vtkHardwareSelector::PROCESS_PASS:
+        {
+          const double process =
+            byProcessArray && a.PointProcess ? a.PointProcess->GetComponent(shown.Point, 0) : -1.0;
+          pointCodes[k] =
+            process >= 0.0 && process < double(0xffffff) ? (long long)(process) + 1 : propCode;
+          break;
+        }
+        case vtkHardwareSelector::POINT_ID_LOW24:
+          pointCodes[k] = point >= 0 ? (long long)(point & 0xffffff) : -1;
+          break;
+        case vtkHardwareSelector::POINT_ID_HIGH24:
+          pointCodes[k] = point >= 0 ? (long long)((point >> 24) & 0xffffff) : -1;
+          break;
+        default:
+          break;
+      }
+    }
+    selection.Depth->SetNumberOfTuples(pixels);
+    float* depthOut = selection.Depth->GetPointer(0);
+    for (vtkIdType p = 0; p < pixels; ++p)
+    {
+      const std::uint32_t claim = selection.Claims[std::size_t(p)];
+      const long long code = claim == scanshade::RenderBridge::kNoClaim ? -1 : pointCodes[claim];
+      codeOut[p] = code >= 0 ? static_cast<float>(code) : 0.0f;
+      maskOut[p] = code >= 0;
+      depthOut[p] =
+        code >= 0 ? selection.Points[claim].Depth : std::numeric_limits<float>::infinity();
+    }
+    selection.Depth->Modified();
+    depth = selection.Depth;
+    if (maxPoint >= 0)
+    {
+      selector->UpdateMaximumPointId(maxPoint);
+    }
+  }
+  else
+  {
+    unsigned int lastTriangle = 0xffffffffu;
+    long long lastCode = -1;
+    for (vtkIdType p = 0; p < pixels; ++p)
+    {
+      const unsigned int triangle = ids[p];
+      if (triangle != lastTriangle)
+      {
+        lastTriangle = triangle;
+        lastCode = triangle == 0xffffffffu ? -1 : codeOf(triangle);
+      }
+      codeOut[p] = lastCode >= 0 ? static_cast<float>(lastCode) : 0.0f; // below 2^24: exact
+      maskOut[p] = lastCode >= 0;
+    }
   }
   if (maxCell >= 0)
   {
@@ -433,11 +559,13 @@ void vtkScanlinePolyDataMapper::RenderSelectionPass(
   if (drawn)
   {
     this->SelectionImage->SetDimensions(size[0], size[1], 1);
-    this->SelectionImage->GetPointData()->AddArray(depth); // the frame's own, shared
+    // The frame's own depth, shared; for a point selection the points' own.
+    this->SelectionImage->GetPointData()->AddArray(depth);
     vtkMatrix4x4* projection = renderer->GetActiveCamera()->GetProjectionTransformMatrix(
       double(size[0]) / size[1], -1.0, 1.0);
     double coefficients[4] = { projection->GetElement(2, 2), projection->GetElement(2, 3),
       projection->GetElement(3, 2), projection->GetElement(3, 3) };
+    this->SelectionCompositor->SetDepthWrites(!pointPicking);
     this->SelectionCompositor->Draw(renderer, this->SelectionImage, coefficients);
     // Let go of the frame's depth: held here, it would keep the next frame from rendering into
     // its own arrays (the bridge never writes an array someone else holds), and cost a copy.
@@ -459,6 +587,7 @@ void vtkScanlinePolyDataMapper::RenderPiece(vtkRenderer* renderer, vtkActor* act
     this->RenderSelectionPass(renderer, actor, selector);
     return;
   }
+  this->Points.reset(); // a point selection's buffers are not kept past it
   this->InvokeEvent(vtkCommand::StartEvent, nullptr);
   vtkImageData* image = this->RenderImage(renderer, actor);
   this->InvokeEvent(vtkCommand::EndEvent, nullptr);

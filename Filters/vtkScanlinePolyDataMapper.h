@@ -203,6 +203,9 @@ private:
   bool Render(vtkRenderer* renderer, vtkActor* actor, const int size[2], bool ids = false);
   void RenderSelectionPass(vtkRenderer* renderer, vtkActor* actor, vtkHardwareSelector* selector);
 
+  // A point selection's per-pixel points, kept from its first pass to the next ones.
+  struct PointSelection;
+  std::unique_ptr<PointSelection> Points;
   std::unique_ptr<scanshade::RenderBridge> Bridge;
   vtkImageData* Image;
   vtkSmartPointer<vtkScanlineDepthCompositor> Compositor;

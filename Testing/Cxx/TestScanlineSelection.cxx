@@ -14,6 +14,7 @@
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
+#include <vtkCompositePolyDataMapper2.h>
 #include <vtkCubeSource.h>
 #include <vtkHardwareSelector.h>
 #include <vtkIdTypeArray.h>
@@ -32,8 +33,11 @@
 #include <vtkSelection.h>
 #include <vtkSelectionNode.h>
 #include <vtkSmartPointer.h>
+#include <vtkSphereSource.h>
 
+#include <algorithm>
 #include <iostream>
+#include <iterator>
 #include <map>
 #include <set>
 #include <utility>
@@ -168,6 +172,106 @@ struct View
   }
 };
 
+// The ids in one set and not the other.
+CellSet Minus(const CellSet& a, const CellSet& b)
+{
+  CellSet difference;
+  std::set_difference(
+    a.begin(), a.end(), b.begin(), b.end(), std::inserter(difference, difference.end()));
+  return difference;
+}
+
+// A Scanline and an OpenGL actor of the same data in two windows of the same view.
+struct Pair
+{
+  View Scanline;
+  View Gpu;
+  vtkNew<vtkScanlinePolyDataMapper> Mapper;
+  vtkNew<vtkActor> Actor;
+  vtkNew<vtkActor> GpuActor;
+  Pair(vtkDataObject* data, vtkMapper* gpuMapper)
+  {
+    this->Mapper->SetInputDataObject(data);
+    this->Actor->SetMapper(this->Mapper);
+    this->Scanline.Renderer->AddActor(this->Actor);
+    gpuMapper->SetInputDataObject(data);
+    this->GpuActor->SetMapper(gpuMapper);
+    this->Gpu.Renderer->AddActor(this->GpuActor);
+  }
+  void Camera(void (*place)(vtkCamera*))
+  {
+    place(this->Scanline.Renderer->GetActiveCamera());
+    place(this->Gpu.Renderer->GetActiveCamera());
+    this->Scanline.Window->Render();
+    this->Gpu.Window->Render();
+  }
+  // The points both select in the rectangle; false, printing the differences, if they differ
+  // in more than allowed points.
+  bool SamePoints(const char* what, unsigned x0, unsigned y0, unsigned x1, unsigned y1,
+    std::size_t allowed = 0, std::size_t* count = nullptr)
+  {
+    const int points = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+    CellSet scanline = Select(this->Scanline.Renderer, points, x0, y0, x1, y1)[this->Actor];
+    CellSet gpu = Select(this->Gpu.Renderer, points, x0, y0, x1, y1)[this->GpuActor];
+    const CellSet onlyScanline = Minus(scanline, gpu);
+    const CellSet onlyGpu = Minus(gpu, scanline);
+    std::cout << what << ": " << scanline.size() << " points (OpenGL " << gpu.size() << "), "
+              << onlyScanline.size() + onlyGpu.size() << " differ\n";
+    if (!onlyScanline.empty())
+    {
+      Print("  only scanline", onlyScanline);
+    }
+    if (!onlyGpu.empty())
+    {
+      Print("  only opengl  ", onlyGpu);
+    }
+    if (count)
+    {
+      *count = scanline.size();
+    }
+    return !scanline.empty() && onlyScanline.size() + onlyGpu.size() <= allowed;
+  }
+};
+
+void HeadOn(vtkCamera* camera)
+{
+  camera->ParallelProjectionOn();
+  camera->SetFocalPoint(2.0, 1.5, 0.0);
+  camera->SetPosition(2.0, 1.5, 10.0);
+  camera->SetViewUp(0.0, 1.0, 0.0);
+  camera->SetParallelScale(kHeight / 2.0 / 40.0);
+  camera->SetClippingRange(1.0, 20.0);
+}
+
+// The sphere seen from an angle, in perspective, about 75 pixels across.
+void Oblique(vtkCamera* camera)
+{
+  camera->ParallelProjectionOff();
+  camera->SetFocalPoint(0.0, 0.0, 0.0);
+  camera->SetPosition(1.2, 1.5, 3.4);
+  camera->SetViewUp(0.0, 1.0, 0.0);
+  camera->SetViewAngle(40.0);
+  camera->SetClippingRange(1.0, 10.0);
+}
+
+void ObliqueParallel(vtkCamera* camera)
+{
+  Oblique(camera);
+  camera->ParallelProjectionOn();
+  camera->SetParallelScale(0.6);
+}
+
+// A sphere of radius 0.5, theta x 2/3 theta facets.
+vtkSmartPointer<vtkPolyData> Sphere(int theta)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(theta);
+  sphere->SetPhiResolution(theta * 2 / 3);
+  sphere->Update();
+  vtkSmartPointer<vtkPolyData> output = sphere->GetOutput();
+  return output;
+}
+
 } // namespace
 
 int main()
@@ -270,11 +374,6 @@ int main()
       each->GetProperty()->BackfaceCullingOff();
     }
 
-    // Point selection is not supported: nothing, and no crash.
-    found =
-      Select(view.Renderer, vtkDataObject::FIELD_ASSOCIATION_POINTS, 0, 0, kWidth - 1, kHeight - 1);
-    CHECK(found.count(actor) == 0);
-
     // A cell-id array is reported instead of the index, past 24 bits too (the high pass).
     vtkSmartPointer<vtkPolyData> tagged = PlaneAfterVertex();
     vtkNew<vtkIdTypeArray> original;
@@ -341,6 +440,148 @@ int main()
     CellSet expected = Cells(1, { 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11 });
     expected.insert({ 2, 1 }); // the strip, after the line
     CHECK(found[actor] == expected);
+  }
+
+  // Point selection, against VTK's OpenGL mappers in the same views. The plane head on: its 20
+  // points, 40 pixels apart, each a 6 x 6 square of pixels 57-62 for a point at x = 60.
+  {
+    Pair pair(Plane(), vtkNew<vtkPolyDataMapper>());
+    pair.Camera(HeadOn);
+    std::size_t count = 0;
+    CHECK(pair.SamePoints("plane, whole view", 0, 0, kWidth - 1, kHeight - 1, 0, &count));
+    CHECK(count == 20);
+    CHECK(pair.SamePoints("plane, one point's square", 56, 50, 62, 60, 0, &count));
+    CHECK(count == 1);
+    CHECK(pair.SamePoints("plane, four squares' corners", 62, 57, 97, 92, 0, &count));
+    CHECK(count == 4);
+    const int points = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+    CHECK(Select(pair.Scanline.Renderer, points, 63, 58, 96, 91).count(pair.Actor) == 0);
+    CHECK(Select(pair.Gpu.Renderer, points, 63, 58, 96, 91).count(pair.GpuActor) == 0);
+
+    // A point-id array is reported instead of the index, past 24 bits too (the high pass).
+    vtkSmartPointer<vtkPolyData> tagged = Plane();
+    vtkNew<vtkIdTypeArray> original;
+    original->SetName("vtkOriginalPointIds");
+    for (vtkIdType k = 0; k < tagged->GetNumberOfPoints(); ++k)
+    {
+      original->InsertNextValue((vtkIdType(1) << 30) + 5 * k);
+    }
+    tagged->GetPointData()->AddArray(original);
+    pair.Mapper->SetInputData(tagged);
+    pair.Mapper->SetPointIdArrayName("vtkOriginalPointIds");
+    pair.Scanline.Window->Render();
+    CellSet tags = Select(pair.Scanline.Renderer, points, 56, 50, 102, 60)[pair.Actor];
+    Print("original point ids", tags);
+    const vtkIdType base = vtkIdType(1) << 30;
+    CHECK(tags == Cells(1, { base + 5 * 6, base + 5 * 7 })); // points 6 and 7 of row 1
+    pair.Mapper->SetInputData(Plane());
+    pair.Mapper->SetPointIdArrayName(nullptr);
+
+    // A GPU cube in front of the left half hides those points in both.
+    for (View* view : { &pair.Scanline, &pair.Gpu })
+    {
+      vtkNew<vtkCubeSource> cube;
+      cube->SetBounds(-1.0, 2.1, -1.0, 4.0, 1.0, 2.0);
+      vtkNew<vtkPolyDataMapper> cubeMapper;
+      cubeMapper->SetInputConnection(cube->GetOutputPort());
+      vtkNew<vtkActor> cubeActor;
+      cubeActor->SetMapper(cubeMapper);
+      view->Renderer->AddActor(cubeActor);
+      view->Window->Render();
+    }
+    CHECK(pair.SamePoints("plane behind a cube", 0, 0, kWidth - 1, kHeight - 1, 0, &count));
+    CHECK(count == 8);
+  }
+
+  // A sphere in perspective: points behind the front are hidden but for those a silhouette
+  // lets through (their squares reach past it), squares overlap and the last drawn wins a
+  // pixel. The same with duplicated vertices (face normals), with back faces culled, with the
+  // actor rotated and scaled under a parallel projection, and much denser (about 15 points a
+  // pixel), where the last drawn is decided by depths and window positions to their last bits.
+  for (int variant = 0; variant < 5; ++variant)
+  {
+    const char* names[] = { "sphere", "sphere, face normals", "sphere, culled",
+      "sphere, parallel, actor matrix", "dense sphere" };
+    vtkSmartPointer<vtkPolyData> sphere = Sphere(variant == 4 ? 300 : 24);
+    Pair pair(sphere, vtkNew<vtkPolyDataMapper>());
+    if (variant == 1)
+    {
+      pair.Mapper->SetNormalsSource(2);
+    }
+    for (vtkActor* actor : { pair.Actor.GetPointer(), pair.GpuActor.GetPointer() })
+    {
+      actor->GetProperty()->SetBackfaceCulling(variant == 2);
+      if (variant == 3)
+      {
+        actor->RotateX(30.0);
+        actor->SetScale(1.3, 0.8, 1.0);
+      }
+    }
+    pair.Camera(variant == 3 ? ObliqueParallel : Oblique);
+    const std::string name = names[variant];
+    // Measured: no difference but for the dense sphere, where 1 pixel of the 2903 its points
+    // show goes to another point than in OpenGL (float rounding), which may change the set.
+    const std::size_t allowed = variant == 4 ? 2 : 0;
+    CHECK(pair.SamePoints((name + ", whole view").c_str(), 0, 0, kWidth - 1, kHeight - 1, allowed));
+    CHECK(pair.SamePoints((name + ", a rectangle").c_str(), 80, 60, 110, 85, allowed));
+    CHECK(pair.SamePoints((name + ", across the silhouette").c_str(), 40, 30, 75, 70, allowed));
+  }
+
+  // Composite input: the plane and a strip below it, against vtkCompositePolyDataMapper2;
+  // first with a gap between them, then touching: the strip's top row of points on the
+  // plane's bottom row. Where two blocks' points coincide, this mapper shows the later block's
+  // (flat index order); VTK draws blocks in an order of its own (grouped by which arrays they
+  // have, then by address), which here shows the plane's. Only those points may differ.
+  for (const double top : { -0.5, 0.0 })
+  {
+    vtkNew<vtkMultiBlockDataSet> blocks;
+    blocks->SetNumberOfBlocks(2);
+    blocks->SetBlock(0, Plane());
+    vtkNew<vtkPolyData> strip;
+    vtkNew<vtkPoints> points;
+    for (int k = 0; k <= 4; ++k)
+    {
+      points->InsertNextPoint(k, top - 1.0, 0.0);
+      points->InsertNextPoint(k, top, 0.0);
+    }
+    vtkNew<vtkCellArray> strips;
+    vtkIdType zigzag[10];
+    for (int k = 0; k < 10; ++k)
+    {
+      zigzag[k] = k;
+    }
+    strips->InsertNextCell(10, zigzag);
+    strip->SetStrips(strips);
+    strip->SetPoints(points);
+    blocks->SetBlock(1, strip);
+    Pair pair(blocks, vtkNew<vtkCompositePolyDataMapper2>());
+    pair.Camera(
+      [](vtkCamera* camera)
+      {
+        HeadOn(camera);
+        camera->SetFocalPoint(2.0, 0.75, 0.0); // [0, 4] x [-1.5, 3] at 30 pixels a unit
+        camera->SetPosition(2.0, 0.75, 10.0);
+        camera->SetParallelScale(kHeight / 2.0 / 30.0);
+      });
+    const int field = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+    const CellSet scanline =
+      Select(pair.Scanline.Renderer, field, 0, 0, kWidth - 1, kHeight - 1)[pair.Actor];
+    const CellSet gpu =
+      Select(pair.Gpu.Renderer, field, 0, 0, kWidth - 1, kHeight - 1)[pair.GpuActor];
+    Print("composite", scanline);
+    CHECK(scanline.size() == (top < 0.0 ? 30u : 25u));
+    CellSet shared; // the plane's bottom row (points 0-4), the strip's top (odd points)
+    for (vtkIdType k = 0; top == 0.0 && k < 5; ++k)
+    {
+      shared.insert({ 1u, k });
+      shared.insert({ 2u, 2 * k + 1 });
+    }
+    CHECK(Minus(scanline, shared) == Minus(gpu, shared));
+    CHECK(Minus(scanline, gpu).size() == (top < 0.0 ? 0u : 5u));
+    if (top == 0.0)
+    {
+      CHECK(Minus(shared, scanline) == Cells(1, { 0, 1, 2, 3, 4 })); // the strip's shown
+    }
   }
   return coretest::Finish();
 }
