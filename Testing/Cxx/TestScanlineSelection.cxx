@@ -1,11 +1,14 @@
-// Hardware cell selection (vtkHardwareSelector) of actors drawn by vtkScanlinePolyDataMapper in a
-// live window (run under xvfb-run). A rectangle selects exactly the cells the mapper's own
+// Hardware selection (vtkHardwareSelector) of actors drawn by vtkScanlinePolyDataMapper in a
+// live window (run under xvfb-run). Cells: a rectangle selects exactly the cells the mapper's own
 // per-pixel ids show in it, which for a plane of quads seen head-on are known in advance and
 // equal what VTK's OpenGL mapper selects in the same view (of the plane without the vertex cell,
 // which OpenGL draws and the scanline renderer does not); cell ids skip verts and lines as
 // vtkPolyData numbers cells; a cell-id array (ParaView's vtkOriginalCellIds) is reported instead
 // of the index, values past 24 bits included (the high pass); composite input reports each
-// block's flat index; a GPU actor in front hides what it covers; point selection finds nothing.
+// block's flat index; a GPU actor in front hides what it covers. Points: the same point sets as
+// vtkOpenGLPolyDataMapper (vtkCompositePolyDataMapper2 for composite input) selects in the same
+// scenes, which decide by 6-pixel squares, a 2/65000 depth offset, the last point drawn and
+// depth writes left off; point-id arrays; GPU actors in front and just behind.
 #include "vtkScanlinePolyDataMapper.h"
 
 #include "CoreTest.h"
@@ -491,6 +494,41 @@ int main()
     }
     CHECK(pair.SamePoints("plane behind a cube", 0, 0, kWidth - 1, kHeight - 1, 0, &count));
     CHECK(count == 8);
+  }
+
+  // A GPU plane drawn after the plane, 0.0003 behind it: within the 2/65000 of depth range
+  // (0.00058 here) points are moved forward, so its points pass against the surface depth and,
+  // drawn later, show over the plane's, in OpenGL as here (the point passes write no depth).
+  {
+    View views[2];
+    std::map<vtkProp*, CellSet> found[2];
+    std::size_t counts[2][2];
+    for (int k = 0; k < 2; ++k)
+    {
+      vtkNew<vtkScanlinePolyDataMapper> scanline;
+      vtkNew<vtkPolyDataMapper> gpu;
+      vtkMapper* first = k == 0 ? static_cast<vtkMapper*>(scanline) : gpu;
+      first->SetInputDataObject(Plane());
+      vtkNew<vtkActor> front;
+      front->SetMapper(first);
+      vtkNew<vtkPolyDataMapper> behindMapper;
+      behindMapper->SetInputData(Plane());
+      vtkNew<vtkActor> behind;
+      behind->SetMapper(behindMapper);
+      behind->SetPosition(0.0, 0.0, -0.0003);
+      views[k].Renderer->AddActor(front);
+      views[k].Renderer->AddActor(behind);
+      views[k].Window->Render();
+      found[k] = Select(
+        views[k].Renderer, vtkDataObject::FIELD_ASSOCIATION_POINTS, 0, 0, kWidth - 1, kHeight - 1);
+      counts[k][0] = found[k][front].size();
+      counts[k][1] = found[k][behind].size();
+      std::cout << (k == 0 ? "scanline" : "opengl  ")
+                << " plane, GPU plane behind: " << counts[k][0] << " and " << counts[k][1]
+                << " points\n";
+    }
+    CHECK(counts[0][0] == counts[1][0] && counts[0][1] == counts[1][1]);
+    CHECK(counts[1][0] == 0 && counts[1][1] == 20);
   }
 
   // A sphere in perspective: points behind the front are hidden but for those a silhouette
