@@ -16,7 +16,7 @@ from paraview.simple import *
 from paraview.vtk.util.numpy_support import vtk_to_numpy
 import numpy as np
 
-from viewchecks import check, finish, screenshot, select_cells, test_view
+from viewchecks import check, finish, screenshot, select_cells, select_point_ids, test_view
 
 plugin, scanshade, baseline, outdir = sys.argv[1:5]
 LoadPlugin(plugin, ns=globals())
@@ -94,6 +94,10 @@ def select_sphere(rectangle):
     return select_cells(sphere, view, rectangle)
 
 
+def select_sphere_points(rectangle):
+    return set(select_point_ids(sphere, view, rectangle))
+
+
 # Surface cell selection on the Scanline sphere selects what ParaView's GPU Surface selects for
 # the same sphere and camera: its front-facing cells over the whole view, the cells under a
 # small rectangle. Both sample pixel centres, so the sets agree exactly here; a sliver whose
@@ -105,6 +109,8 @@ whole = [0, 0, 399, 299]
 part = [180, 120, 230, 170]
 scanline_whole = select_sphere(whole)
 scanline_part = select_sphere(part)
+scanline_points = select_sphere_points(whole)
+scanline_points_part = select_sphere_points(part)
 display.SetRepresentationType("Surface")
 Render(view)
 Show(cone, view)
@@ -120,6 +126,8 @@ Hide(cone, view)
 Render(view)
 gpu_whole = select_sphere(whole)
 gpu_part = select_sphere(part)
+gpu_points = select_sphere_points(whole)
+gpu_points_part = select_sphere_points(part)
 display.SetRepresentationType("Scanline Surface")
 Render(view)
 cells = sphere.GetDataInformation().GetNumberOfCells()
@@ -133,6 +141,22 @@ check(scanline_whole == gpu_whole,
 check(0 < len(scanline_part) < len(scanline_whole) and scanline_part == gpu_part,
       "a small rectangle selects the GPU Surface's cells (differ: %s)"
       % sorted(scanline_part ^ gpu_part))
+# Surface point selection ("Select Points On") likewise selects the GPU Surface's points: the
+# mapper draws the point passes as VTK's OpenGL mappers do (6-pixel squares moved 2/65000 of the
+# depth range forward, depth-tested against the surface, the last drawn winning a pixel), so
+# the same points, those of the front and the few at the silhouette whose squares reach past it.
+points = sphere.GetDataInformation().GetNumberOfPoints()
+print("Scanline selects %d of %d points, GPU Surface %d; under the small rectangle %d and %d"
+      % (len(scanline_points), points, len(gpu_points), len(scanline_points_part),
+         len(gpu_points_part)))
+check(0 < len(scanline_points) < points, "Scanline Surface point selection selects part of it")
+check(scanline_points == gpu_points,
+      "the whole view selects the GPU Surface's points (differ: %s)"
+      % sorted(scanline_points ^ gpu_points))
+check(0 < len(scanline_points_part) < len(scanline_points) and
+      scanline_points_part == gpu_points_part,
+      "a small rectangle selects the GPU Surface's points (differ: %s)"
+      % sorted(scanline_points_part ^ gpu_points_part))
 Show(cone, view)
 Render(view)
 

@@ -7,7 +7,8 @@ import sys
 
 from paraview import servermanager
 from paraview.simple import (ClearSelection, CreateView, Delete, ExtractSelection,
-                              SaveScreenshot, SelectSurfaceCells, SetActiveSource)
+                              SaveScreenshot, SelectSurfaceCells, SelectSurfacePoints,
+                              SetActiveSource)
 from paraview.vtk.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOImage import vtkPNGReader
 
@@ -67,6 +68,25 @@ def select_cell_ids(source, view, rectangle):
         cells = sorted(int(v) for v in vtk_to_numpy(ids)) if ids is not None else []
     ClearSelection(source)
     return cells
+
+
+def select_point_ids(source, view, rectangle):
+    """The input point ids (vtkOriginalPointIds, sorted, one per selected point) that a surface
+    point selection (SelectSurfacePoints) of the view's rectangle [x0, y0, x1, y1] selects in
+    source; the selection is cleared again."""
+    SetActiveSource(source)
+    ClearSelection(source)
+    SelectSurfacePoints(Rectangle=rectangle, View=view)
+    selection = source.GetSelectionInput(0)
+    points = []
+    if selection is not None:
+        extracted = ExtractSelection(Input=source, Selection=selection)
+        data = servermanager.Fetch(extracted)
+        Delete(extracted)
+        ids = data.GetPointData().GetArray("vtkOriginalPointIds") if data else None
+        points = sorted(int(v) for v in vtk_to_numpy(ids)) if ids is not None else []
+    ClearSelection(source)
+    return points
 
 
 def select_cells(source, view, rectangle):
