@@ -21,15 +21,20 @@
  * as in vtkCompositePolyDataMapper2 (block colours and opacities do not apply). Scalars are not
  * coloured: the image is monochrome.
  *
- * Hardware selection (vtkHardwareSelector, cells): while the renderer has a selector, RenderPiece
+ * Hardware selection (vtkHardwareSelector): while the renderer has a selector, RenderPiece
  * draws, instead of the grey image, the ids of the pass the selector asks for, per pixel of the
- * CPU image and with its depth: the prop's colour (ACTOR_PASS), the leaf's composite flat index
- * (1 for a vtkPolyData, as vtkOpenGLPolyDataMapper reports), the process id and the cell id
+ * CPU image: the prop's colour (ACTOR_PASS), the leaf's composite flat index (1 for a
+ * vtkPolyData, as vtkOpenGLPolyDataMapper reports), the process id and the cell or point id
  * (low and high 24 bits), as VTK's OpenGL mappers encode them. The ids come from the frame
  * rendered for the first pass, reused while the size, camera, actor matrix and mesh stay the
- * same. Where a leaf has the arrays named below, their values are reported instead, as
- * vtkOpenGLPolyDataMapper does. Point selection is not supported: the point-id passes draw
- * nothing, so a point selection finds nothing here.
+ * same. Cells: each pixel shows the cell of its triangle, at its depth. Points, as VTK 9.2's
+ * vtkOpenGLPolyDataMapper draws every pass of a point selection: each source point of the drawn
+ * polygons and strips covers a 6 x 6 pixel square around its vertex, at its window depth less
+ * 2/65000, where that is not behind the frame's surface (the one the selector's first, normal
+ * render composited); the point drawn last (leaves, cells, their points in order) wins a pixel,
+ * and nothing writes depth. Split or per-corner vertices report their source point. The
+ * tests select vtkOpenGLPolyDataMapper's points (see README.md). Where a leaf has the arrays
+ * named below, their values are reported instead, as vtkOpenGLPolyDataMapper does.
  */
 #ifndef vtkScanlinePolyDataMapper_h
 #define vtkScanlinePolyDataMapper_h
@@ -141,8 +146,9 @@ public:
   /// of cell ids (ParaView: vtkOriginalCellIds), an unsigned int one of composite indices
   /// (vtkCompositeIndex; other types are ignored, as VTK's mappers ignore them),
   /// and a point- or cell-data array of process ids (vtkProcessId; a cell takes its first
-  /// point's), used only with the selector's UseProcessIdFromData. PointIdArrayName is kept for
-  /// ParaView's sake; point selection is not supported.
+  /// point's; in a point selection the point's own), used only with the selector's
+  /// UseProcessIdFromData; an integer point-data array of point ids (vtkOriginalPointIds), for
+  /// point selection.
   vtkSetStringMacro(PointIdArrayName);
   vtkGetStringMacro(PointIdArrayName);
   vtkSetStringMacro(CellIdArrayName);
