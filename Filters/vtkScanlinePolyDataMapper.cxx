@@ -297,7 +297,7 @@ void vtkScanlinePolyDataMapper::RenderSelectionPass(
   const unsigned int* ids = rendered ? this->Bridge->GetTriangleIds() : nullptr;
   vtkDataArray* depth = this->Image->GetPointData()->GetArray("Depth");
   const vtkIdType pixels = vtkIdType(size[0]) * size[1];
-  if (!ids || !depth || depth->GetNumberOfTuples() != pixels)
+  if (!ids || !vtkFloatArray::SafeDownCast(depth) || depth->GetNumberOfTuples() != pixels)
   {
     return;
   }
