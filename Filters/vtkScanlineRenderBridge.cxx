@@ -1,8 +1,8 @@
 #include "vtkScanlineRenderBridge.h"
-#include "vtkScanlineDepthCompositor.h"
 
 #include "vtkBoundaryAwareNormals.h"
 #include "vtkBumpNormals.h"
+#include "vtkScanlineDepthCompositor.h"
 
 #include <vtkActor.h>
 #include <vtkCallbackCommand.h>
