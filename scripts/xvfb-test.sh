@@ -5,6 +5,11 @@
 # repeated on another display after a pause (under load a server can fail several times in a
 # row: three attempts within 3 s all failed once while two builds ran), at most five times; a
 # failure of the test itself is never retried.
+# The server runs with -noreset: by default an X server resets when its last client leaves, and
+# a test that closes one window and opens the next (each vtkRenderWindow is a client) can
+# connect during the reset and be hung up on. Under load that raced often: Filters.
+# ScanlineSelection (21 windows in turn) lost its connection in about 5 of 16 runs beside two
+# busy loops, with every retry, and in none of 14 with -noreset.
 #   scripts/xvfb-test.sh [-s "Xvfb options"] COMMAND [ARGS...]
 set -uo pipefail
 server_args="-screen 0 1280x1024x24"
@@ -12,6 +17,7 @@ if [ "${1:-}" = "-s" ]; then
   server_args=$2
   shift 2
 fi
+server_args="$server_args -noreset"
 log=$(mktemp)
 trap 'rm -f "$log"' EXIT
 for attempt in 1 2 3 4 5; do

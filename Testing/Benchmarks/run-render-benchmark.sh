@@ -5,5 +5,5 @@ set -euo pipefail
 build=${1:-build}
 shift || true
 for threads in 1 2; do
-  xvfb-run -a -s "-screen 0 1920x1080x24" "$build/Testing/Benchmarks/BenchRender" --threads "$threads" "$@"
+  xvfb-run -a -s "-screen 0 1920x1080x24 -noreset" "$build/Testing/Benchmarks/BenchRender" --threads "$threads" "$@"
 done
