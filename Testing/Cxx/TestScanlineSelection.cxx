@@ -19,6 +19,7 @@
 #include <vtkCellData.h>
 #include <vtkCompositePolyDataMapper2.h>
 #include <vtkCubeSource.h>
+#include <vtkDataSetAttributes.h>
 #include <vtkHardwareSelector.h>
 #include <vtkIdTypeArray.h>
 #include <vtkImageData.h>
@@ -78,17 +79,69 @@ vtkSmartPointer<vtkPolyData> PlaneAfterVertex()
   return data;
 }
 
+// A box drawn by VTK's OpenGL mapper over [-1, right] x [-1, 4] x [1, 2], in front of the plane.
+vtkSmartPointer<vtkActor> AddGpuBox(vtkRenderer* renderer, double right)
+{
+  vtkNew<vtkCubeSource> cube;
+  cube->SetBounds(-1.0, right, -1.0, 4.0, 1.0, 2.0);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(cube->GetOutputPort());
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  renderer->AddActor(actor);
+  return actor;
+}
+
+// An id array past 24 bits: 2^30 + step * k for the k-th of count tuples.
+void AddIdArray(vtkDataSetAttributes* attributes, const char* name, vtkIdType count, int step)
+{
+  vtkNew<vtkIdTypeArray> ids;
+  ids->SetName(name);
+  for (vtkIdType k = 0; k < count; ++k)
+  {
+    ids->InsertNextValue((vtkIdType(1) << 30) + step * k);
+  }
+  attributes->AddArray(ids);
+}
+
+// A strip of 8 triangles over [0, 4] x [top - 1, top] in z = 0: the zigzag (0,top-1) (0,top)
+// (1,top-1) (1,top) ..., points 0-9.
+vtkSmartPointer<vtkPolyData> ZigzagStrip(double top)
+{
+  auto strip = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  for (int k = 0; k <= 4; ++k)
+  {
+    points->InsertNextPoint(k, top - 1.0, 0.0);
+    points->InsertNextPoint(k, top, 0.0);
+  }
+  vtkNew<vtkCellArray> strips;
+  vtkIdType zigzag[10];
+  for (int k = 0; k < 10; ++k)
+  {
+    zigzag[k] = k;
+  }
+  strips->InsertNextCell(10, zigzag);
+  strip->SetStrips(strips);
+  strip->SetPoints(points);
+  return strip;
+}
+
 // Head on, parallel projection: [0, 4] x [0, 3] fills [20, 180) x [15, 135) of the window, 40
 // pixels a quad, quad edges between pixel centres.
-void SetCamera(vtkRenderer* renderer)
+void HeadOn(vtkCamera* camera)
 {
-  vtkCamera* camera = renderer->GetActiveCamera();
   camera->ParallelProjectionOn();
   camera->SetFocalPoint(2.0, 1.5, 0.0);
   camera->SetPosition(2.0, 1.5, 10.0);
   camera->SetViewUp(0.0, 1.0, 0.0);
   camera->SetParallelScale(kHeight / 2.0 / 40.0);
   camera->SetClippingRange(1.0, 20.0);
+}
+
+void SetCamera(vtkRenderer* renderer)
+{
+  HeadOn(renderer->GetActiveCamera());
 }
 
 // What the selector gives for the rectangle, per prop.
@@ -236,16 +289,6 @@ struct Pair
   }
 };
 
-void HeadOn(vtkCamera* camera)
-{
-  camera->ParallelProjectionOn();
-  camera->SetFocalPoint(2.0, 1.5, 0.0);
-  camera->SetPosition(2.0, 1.5, 10.0);
-  camera->SetViewUp(0.0, 1.0, 0.0);
-  camera->SetParallelScale(kHeight / 2.0 / 40.0);
-  camera->SetClippingRange(1.0, 20.0);
-}
-
 // The sphere seen from an angle, in perspective, about 75 pixels across.
 void Oblique(vtkCamera* camera)
 {
@@ -339,13 +382,7 @@ int main()
       depthBefore && mapper->GetOutputImage()->GetPointData()->GetArray("Depth") == depthBefore);
 
     // A GPU cube in front of the left half hides those quads; it is selected itself.
-    vtkNew<vtkCubeSource> cube;
-    cube->SetBounds(-1.0, 2.0, -1.0, 4.0, 1.0, 2.0);
-    vtkNew<vtkPolyDataMapper> cubeMapper;
-    cubeMapper->SetInputConnection(cube->GetOutputPort());
-    vtkNew<vtkActor> cubeActor;
-    cubeActor->SetMapper(cubeMapper);
-    view.Renderer->AddActor(cubeActor);
+    vtkSmartPointer<vtkActor> cubeActor = AddGpuBox(view.Renderer, 2.0);
     view.Window->Render();
     std::map<vtkProp*, CellSet> found = Select(view.Renderer, cells, 0, 0, kWidth - 1, kHeight - 1);
     Print("behind the cube", found[actor]);
@@ -379,13 +416,7 @@ int main()
 
     // A cell-id array is reported instead of the index, past 24 bits too (the high pass).
     vtkSmartPointer<vtkPolyData> tagged = PlaneAfterVertex();
-    vtkNew<vtkIdTypeArray> original;
-    original->SetName("vtkOriginalCellIds");
-    for (vtkIdType k = 0; k < tagged->GetNumberOfCells(); ++k)
-    {
-      original->InsertNextValue((vtkIdType(1) << 30) + 7 * k);
-    }
-    tagged->GetCellData()->AddArray(original);
+    AddIdArray(tagged->GetCellData(), "vtkOriginalCellIds", tagged->GetNumberOfCells(), 7);
     mapper->SetInputData(tagged);
     mapper->SetCellIdArrayName("vtkOriginalCellIds");
     view.Window->Render();
@@ -402,27 +433,12 @@ int main()
     vtkNew<vtkMultiBlockDataSet> blocks;
     blocks->SetNumberOfBlocks(2);
     blocks->SetBlock(0, Plane());
-    vtkNew<vtkPolyData> strip;
-    // A strip over [0, 4] x [-1, 0], below the plane: the zigzag (0,-1) (0,0) (1,-1) (1,0) ...
-    vtkNew<vtkPoints> points;
-    for (int k = 0; k <= 4; ++k)
-    {
-      points->InsertNextPoint(k, -1.0, 0.0);
-      points->InsertNextPoint(k, 0.0, 0.0);
-    }
+    // A strip over [0, 4] x [-1, 0], below the plane, after a line cell.
+    vtkSmartPointer<vtkPolyData> strip = ZigzagStrip(0.0);
     vtkNew<vtkCellArray> lines;
     const vtkIdType line[2] = { 0, 1 };
     lines->InsertNextCell(2, line);
     strip->SetLines(lines);
-    vtkNew<vtkCellArray> strips;
-    vtkIdType zigzag[10];
-    for (int k = 0; k < 10; ++k)
-    {
-      zigzag[k] = k;
-    }
-    strips->InsertNextCell(10, zigzag);
-    strip->SetStrips(strips);
-    strip->SetPoints(points);
     blocks->SetBlock(1, strip);
 
     vtkNew<vtkScanlinePolyDataMapper> mapper;
@@ -463,13 +479,7 @@ int main()
 
     // A point-id array is reported instead of the index, past 24 bits too (the high pass).
     vtkSmartPointer<vtkPolyData> tagged = Plane();
-    vtkNew<vtkIdTypeArray> original;
-    original->SetName("vtkOriginalPointIds");
-    for (vtkIdType k = 0; k < tagged->GetNumberOfPoints(); ++k)
-    {
-      original->InsertNextValue((vtkIdType(1) << 30) + 5 * k);
-    }
-    tagged->GetPointData()->AddArray(original);
+    AddIdArray(tagged->GetPointData(), "vtkOriginalPointIds", tagged->GetNumberOfPoints(), 5);
     pair.Mapper->SetInputData(tagged);
     pair.Mapper->SetPointIdArrayName("vtkOriginalPointIds");
     pair.Scanline.Window->Render();
@@ -483,13 +493,7 @@ int main()
     // A GPU cube in front of the left half hides those points in both.
     for (View* view : { &pair.Scanline, &pair.Gpu })
     {
-      vtkNew<vtkCubeSource> cube;
-      cube->SetBounds(-1.0, 2.1, -1.0, 4.0, 1.0, 2.0);
-      vtkNew<vtkPolyDataMapper> cubeMapper;
-      cubeMapper->SetInputConnection(cube->GetOutputPort());
-      vtkNew<vtkActor> cubeActor;
-      cubeActor->SetMapper(cubeMapper);
-      view->Renderer->AddActor(cubeActor);
+      AddGpuBox(view->Renderer, 2.1);
       view->Window->Render();
     }
     CHECK(pair.SamePoints("plane behind a cube", 0, 0, kWidth - 1, kHeight - 1, 0, &count));
@@ -575,23 +579,7 @@ int main()
     vtkNew<vtkMultiBlockDataSet> blocks;
     blocks->SetNumberOfBlocks(2);
     blocks->SetBlock(0, Plane());
-    vtkNew<vtkPolyData> strip;
-    vtkNew<vtkPoints> points;
-    for (int k = 0; k <= 4; ++k)
-    {
-      points->InsertNextPoint(k, top - 1.0, 0.0);
-      points->InsertNextPoint(k, top, 0.0);
-    }
-    vtkNew<vtkCellArray> strips;
-    vtkIdType zigzag[10];
-    for (int k = 0; k < 10; ++k)
-    {
-      zigzag[k] = k;
-    }
-    strips->InsertNextCell(10, zigzag);
-    strip->SetStrips(strips);
-    strip->SetPoints(points);
-    blocks->SetBlock(1, strip);
+    blocks->SetBlock(1, ZigzagStrip(top));
     Pair pair(blocks, vtkNew<vtkCompositePolyDataMapper2>());
     pair.Camera(
       [](vtkCamera* camera)

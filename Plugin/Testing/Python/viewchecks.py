@@ -51,42 +51,38 @@ def screenshot(view, path):
     return pixels.reshape(height, width, -1)[:, :, :3]
 
 
-def select_cell_ids(source, view, rectangle):
-    """The input cell ids (vtkOriginalCellIds, sorted, one per selected cell: under MPI each
-    piece numbers its own cells) that a surface cell selection of the view's rectangle
-    [x0, y0, x1, y1] selects in source; the selection is cleared again."""
+def _selected_ids(source, view, rectangle, select, attributes, name):
+    """The sorted values of the name array in the attributes (cell or point data) of what
+    select(Rectangle=rectangle, View=view) selects in source; the selection is cleared again."""
     SetActiveSource(source)
     ClearSelection(source)
-    SelectSurfaceCells(Rectangle=rectangle, View=view)
+    select(Rectangle=rectangle, View=view)
     selection = source.GetSelectionInput(0)
-    cells = []
+    values = []
     if selection is not None:
         extracted = ExtractSelection(Input=source, Selection=selection)
         data = servermanager.Fetch(extracted)
         Delete(extracted)
-        ids = data.GetCellData().GetArray("vtkOriginalCellIds") if data else None
-        cells = sorted(int(v) for v in vtk_to_numpy(ids)) if ids is not None else []
+        ids = attributes(data).GetArray(name) if data else None
+        values = sorted(int(v) for v in vtk_to_numpy(ids)) if ids is not None else []
     ClearSelection(source)
-    return cells
+    return values
+
+
+def select_cell_ids(source, view, rectangle):
+    """The input cell ids (vtkOriginalCellIds, sorted, one per selected cell: under MPI each
+    piece numbers its own cells) that a surface cell selection of the view's rectangle
+    [x0, y0, x1, y1] selects in source."""
+    return _selected_ids(source, view, rectangle, SelectSurfaceCells,
+                         lambda data: data.GetCellData(), "vtkOriginalCellIds")
 
 
 def select_point_ids(source, view, rectangle):
     """The input point ids (vtkOriginalPointIds, sorted, one per selected point) that a surface
     point selection (SelectSurfacePoints) of the view's rectangle [x0, y0, x1, y1] selects in
-    source; the selection is cleared again."""
-    SetActiveSource(source)
-    ClearSelection(source)
-    SelectSurfacePoints(Rectangle=rectangle, View=view)
-    selection = source.GetSelectionInput(0)
-    points = []
-    if selection is not None:
-        extracted = ExtractSelection(Input=source, Selection=selection)
-        data = servermanager.Fetch(extracted)
-        Delete(extracted)
-        ids = data.GetPointData().GetArray("vtkOriginalPointIds") if data else None
-        points = sorted(int(v) for v in vtk_to_numpy(ids)) if ids is not None else []
-    ClearSelection(source)
-    return points
+    source."""
+    return _selected_ids(source, view, rectangle, SelectSurfacePoints,
+                         lambda data: data.GetPointData(), "vtkOriginalPointIds")
 
 
 def select_cells(source, view, rectangle):
