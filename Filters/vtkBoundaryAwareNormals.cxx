@@ -921,13 +921,19 @@ void vtkBoundaryAwareNormals::Internals::ComputeFaceGeometry()
 // where vtkCleanPolyData turned a quad into (0,1,2,2). It takes its loose polygons' area vectors
 // summed (area-weighted whatever the Weighting: a repeated corner has no angle), in the output's
 // winding, normalised. Points a mesh face uses keep their surface's normal: joining a loose
-// polygon there could turn it (see CollectFaces). Serial: loose polygons are rare, and the sums
-// are allocated only when one has such a point.
+// polygon there could turn it (see CollectFaces). Serial: loose polygons are rare, nothing is
+// walked when there is none, and the sums are allocated only when one has such a point. Linear
+// in a polygon's corners (a point's last polygon is remembered), however long the polygon.
 void vtkBoundaryAwareNormals::Internals::LooseOnlyNormals(
   vtkDataArray* points, const std::vector<Index>& surfaces, float* normals) const
 {
-  std::vector<Vec3> sums;
   const Index numFaces = this->NumberOfFaces();
+  if (static_cast<std::size_t>(numFaces) == this->OM.n_faces())
+  {
+    return; // every polygon is a mesh face
+  }
+  std::vector<Vec3> sums;
+  std::vector<Index> lastFace; // the loose polygon a point was last added from
   for (Index f = 0; f < numFaces; ++f)
   {
     if (this->FaceMesh[f] >= 0)
@@ -956,12 +962,14 @@ void vtkBoundaryAwareNormals::Internals::LooseOnlyNormals(
     if (sums.empty())
     {
       sums.assign(static_cast<std::size_t>(this->NumberOfInputPoints), Vec3(0.0, 0.0, 0.0));
+      lastFace.assign(static_cast<std::size_t>(this->NumberOfInputPoints), -1);
     }
     for (int i = 0; i < size; ++i)
     {
       // A repeated corner adds the polygon once.
-      if (looseOnly(i) && std::find(corners, corners + i, corners[i]) == corners + i)
+      if (looseOnly(i) && lastFace[corners[i]] != f)
       {
+        lastFace[corners[i]] = f;
         sums[corners[i]] += area;
       }
     }
