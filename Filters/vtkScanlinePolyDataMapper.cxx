@@ -258,6 +258,16 @@ vtkDataArray* SelectionArray(
   return (compositeOnly ? type == VTK_UNSIGNED_INT : integer) ? array : nullptr;
 }
 
+// The id an id array gives a cell or point, or -1 where it gives none the selector can carry:
+// negative, or from 2^48 on (two 24-bit passes), unsigned 64-bit values among them (cast from
+// double to vtkIdType they would be undefined). Such a cell or point is then drawn in no pass,
+// rather than read back as id 0 where the id passes draw nothing.
+vtkIdType SelectionId(vtkDataArray* ids, vtkIdType tuple)
+{
+  const double id = ids->GetComponent(tuple, 0);
+  return id >= 0.0 && id < 281474976710656.0 ? static_cast<vtkIdType>(id) : -1;
+}
+
 // The 24-bit value vtkHardwareSelector reads back from a colour it handed out.
 unsigned int ColorCode(const float color[3])
 {
@@ -366,7 +376,11 @@ void vtkScanlinePolyDataMapper::RenderSelectionPass(
     vtkIdType cell = triangleCells[triangle];
     if (a.CellIds)
     {
-      cell = static_cast<vtkIdType>(a.CellIds->GetComponent(cell, 0));
+      cell = SelectionId(a.CellIds, cell);
+      if (cell < 0)
+      {
+        return -1;
+      }
     }
     maxCell = std::max(maxCell, cell);
     switch (pass)
@@ -480,7 +494,9 @@ void vtkScanlinePolyDataMapper::RenderSelectionPass(
         maxPoint = std::max(maxPoint, leaf.Data->GetNumberOfPoints() - 1);
         if (leaf.PointIds)
         {
-          maxPoint = std::max(maxPoint, static_cast<vtkIdType>(leaf.PointIds->GetRange()[1]));
+          // Within the ids the passes carry (see SelectionId): a cast beyond would be undefined.
+          const double top = std::min(leaf.PointIds->GetRange()[1], 281474976710655.0);
+          maxPoint = std::max(maxPoint, top >= 0.0 ? static_cast<vtkIdType>(top) : vtkIdType(-1));
         }
       }
     }
@@ -488,8 +504,11 @@ void vtkScanlinePolyDataMapper::RenderSelectionPass(
     {
       const auto& shown = selection.Points[k];
       const LeafArrays& a = arrays[shown.Leaf];
-      const vtkIdType point =
-        a.PointIds ? static_cast<vtkIdType>(a.PointIds->GetComponent(shown.Point, 0)) : shown.Point;
+      const vtkIdType point = a.PointIds ? SelectionId(a.PointIds, shown.Point) : shown.Point;
+      if (point < 0)
+      {
+        continue; // drawn in no pass (pointCodes[k] stays -1)
+      }
       switch (pass)
       {
         case vtkHardwareSelector::ACTOR_PASS:
