@@ -31,10 +31,13 @@
  * vtkOpenGLPolyDataMapper draws every pass of a point selection: each source point of the drawn
  * polygons and strips covers a 6 x 6 pixel square around its vertex, at its window depth less
  * 2/65000, where that is not behind the frame's surface (the one the selector's first, normal
- * render composited); the point drawn last (leaves, cells, their points in order) wins a pixel,
- * and nothing writes depth. Split or per-corner vertices report their source point. The
- * tests select vtkOpenGLPolyDataMapper's points (see README.md). Where a leaf has the arrays
- * named below, their values are reported instead, as vtkOpenGLPolyDataMapper does.
+ * render composited); the point drawn last (leaves and cells in order, each cell's points in
+ * the order of its triangles' index buffer, fans (0, i, i+1)) wins a pixel, and nothing writes
+ * depth. Split or per-corner vertices report their source point. Which of this mapper's points
+ * a pixel shows is decided against this mapper's surface alone: where another actor's surface
+ * hides the winner but not an earlier point of the same pixel, VTK shows the earlier one and
+ * this mapper none. The tests select vtkOpenGLPolyDataMapper's points (see README.md). Where a leaf
+ * has the arrays named below, their values are reported instead, as vtkOpenGLPolyDataMapper does.
  */
 #ifndef vtkScanlinePolyDataMapper_h
 #define vtkScanlinePolyDataMapper_h

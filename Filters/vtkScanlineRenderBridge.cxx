@@ -912,6 +912,33 @@ float EyeDistance(double windowDepth, const double c[4])
   const double denominator = ndc * c[2] - c[0];
   return denominator != 0.0 ? static_cast<float>(-(c[1] - ndc * c[3]) / denominator) : 0.0f;
 }
+// The points of a cell in the order VTK 9.2's OpenGL mappers draw them in a point selection:
+// its triangles' index buffer as GL_POINTS (vtkOpenGLIndexBufferObject). A polygon is the fan
+// (0, i, i+1), leaving out the triangles two of whose corners coincide; a strip's triangle j is
+// (j, j+1+j%2, j+1+(j+1)%2). A point drawn more than once shows where it was drawn last.
+void DrawOrder(vtkPolyData* data, const vtkIdType* ids, vtkIdType count, bool strip,
+  std::vector<vtkIdType>& order)
+{
+  order.clear();
+  for (vtkIdType j = 0; j + 2 < count; ++j)
+  {
+    if (strip)
+    {
+      order.insert(order.end(), { ids[j], ids[j + 1 + j % 2], ids[j + 1 + (j + 1) % 2] });
+      continue;
+    }
+    double a[3], b[3], c[3];
+    data->GetPoint(ids[0], a);
+    data->GetPoint(ids[j + 1], b);
+    data->GetPoint(ids[j + 2], c);
+    auto same = [](const double* p, const double* q)
+    { return p[0] == q[0] && p[1] == q[1] && p[2] == q[2]; };
+    if (!same(a, b) && !same(a, c) && !same(b, c))
+    {
+      order.insert(order.end(), { ids[0], ids[j + 1], ids[j + 2] });
+    }
+  }
+}
 } // namespace
 
 void RenderBridge::ClaimPoints(const float* depth, int width, int height,
@@ -927,6 +954,7 @@ void RenderBridge::ClaimPoints(const float* depth, int width, int height,
   const double half = 0.5 * pointSize;
   std::vector<unsigned char> drawn;
   std::vector<unsigned char> visited;
+  std::vector<vtkIdType> order;
   vtkNew<vtkIdList> cellPoints;
   // The last point drawn over a pixel (and passing the depth test there) is the one it shows:
   // walking the draw order backwards, the first claim of a pixel is final, and each point needs
@@ -1025,9 +1053,11 @@ void RenderBridge::ClaimPoints(const float* depth, int width, int height,
           continue;
         }
         cells.first->GetCellAtId(c, cellPoints);
-        for (vtkIdType j = cellPoints->GetNumberOfIds(); j-- > 0;)
+        const bool strip = cells.first == data->GetStrips();
+        DrawOrder(data, cellPoints->GetPointer(0), cellPoints->GetNumberOfIds(), strip, order);
+        for (std::size_t j = order.size(); j-- > 0;)
         {
-          claim(cellPoints->GetId(j));
+          claim(order[j]);
         }
       }
     }

@@ -40,6 +40,7 @@
 #include <vtkSphereSource.h>
 
 #include <algorithm>
+#include <array>
 #include <iostream>
 #include <iterator>
 #include <map>
@@ -55,13 +56,13 @@ constexpr int kHeight = 150;
 using CellSet = std::set<std::pair<unsigned int, vtkIdType>>; // (composite index, cell id)
 
 // A plane of 4 x 3 quads in z = 0, [0, 4] x [0, 3], cells 0-11 row by row from the bottom.
-vtkSmartPointer<vtkPolyData> Plane()
+vtkSmartPointer<vtkPolyData> Plane(int columns = 4, int rows = 3)
 {
   vtkNew<vtkPlaneSource> plane;
   plane->SetOrigin(0.0, 0.0, 0.0);
   plane->SetPoint1(4.0, 0.0, 0.0);
   plane->SetPoint2(0.0, 3.0, 0.0);
-  plane->SetResolution(4, 3);
+  plane->SetResolution(columns, rows);
   plane->Update();
   vtkSmartPointer<vtkPolyData> output = plane->GetOutput();
   return output;
@@ -459,6 +460,25 @@ int main()
     CellSet expected = Cells(1, { 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11 });
     expected.insert({ 2, 1 }); // the strip, after the line
     CHECK(found[actor] == expected);
+  }
+
+  // Quads 4 pixels a side: each point's 6 x 6 square overlaps its neighbours', and a pixel two
+  // squares share shows the point drawn last, in VTK's order: each quad's fan (0,1,2) (0,2,3),
+  // so a quad's point 0 after its point 1. Only in the last column is a quad the last cell of
+  // both: pixel 177 of row 55, between points 449 (x = 176) and 450 (x = 180), shows 449 in
+  // OpenGL; drawn in the cell's own order, it would show 450.
+  {
+    Pair pair(Plane(40, 30), vtkNew<vtkPolyDataMapper>());
+    pair.Camera(HeadOn);
+    std::size_t count = 0;
+    for (const auto& r : { std::array<unsigned, 4>{ 41, 33, 70, 60 }, { 42, 34, 43, 35 },
+           { 100, 80, 101, 81 }, { 177, 55, 177, 55 }, { 178, 95, 178, 95 } })
+    {
+      CHECK(pair.SamePoints("dense plane", r[0], r[1], r[2], r[3], 0, &count));
+    }
+    const int points = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+    CHECK(
+      Select(pair.Scanline.Renderer, points, 177, 55, 177, 55)[pair.Actor] == Cells(1, { 449 }));
   }
 
   // Point selection, against VTK's OpenGL mappers in the same views. The plane head on: its 20
