@@ -98,8 +98,8 @@ private:
   vtkPScanlineShade(const vtkPScanlineShade&) = delete;
   void operator=(const vtkPScanlineShade&) = delete;
 
-  /// Bounds of all points of the input on all ranks (a collective call when N > 1); false when
-  /// there are none anywhere.
+  /// Bounds of all points of the input's vtkPolyData leaves on all ranks (a collective call when
+  /// N > 1; other leaves are not drawn and do not count); false when there are none anywhere.
   bool GlobalBounds(vtkDataObject* input, double bounds[6]);
   /// Gathers the ranks' images on rank 0 and composites them by depth (ties: lowest rank).
   void Composite(vtkImageData* image);
