@@ -912,6 +912,7 @@ float EyeDistance(double windowDepth, const double c[4])
   const double denominator = ndc * c[2] - c[0];
   return denominator != 0.0 ? static_cast<float>(-(c[1] - ndc * c[3]) / denominator) : 0.0f;
 }
+
 // The points of a cell in the order VTK 9.2's OpenGL mappers draw them in a point selection:
 // its triangles' index buffer as GL_POINTS (vtkOpenGLIndexBufferObject). A polygon is the fan
 // (0, i, i+1), leaving out the triangles two of whose corners coincide; a strip's triangle j is

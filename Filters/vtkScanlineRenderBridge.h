@@ -187,9 +187,9 @@ public:
   /// depth, so that the point drawn last wins a pixel. Cells are drawn in the order of the
   /// leaves and of their cells, each cell's points as its triangles' index buffer lists them
   /// (polygons as fans (0, i, i+1) without triangles with coincident corners, strips as VTK
-  /// splits them); a point whose vertex is outside the
-  /// clip volume is not drawn. claims gets, per pixel, the index in points of the point shown,
-  /// kNoClaim where none is. Projects with the camera and model matrix of the last render.
+  /// splits them); a point whose vertex is outside the clip volume is not drawn. claims gets, per
+  /// pixel, the index in points of the point shown, kNoClaim where none is. Projects with the
+  /// camera and model matrix of the last render.
   void ClaimPoints(const float* depth, int width, int height, const double zNdcCoefficients[4],
     double windowShift, int pointSize, std::vector<std::uint32_t>& claims,
     std::vector<ClaimedPoint>& points) const;
