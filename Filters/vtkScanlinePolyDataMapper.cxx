@@ -329,6 +329,17 @@ void vtkScanlinePolyDataMapper::RenderSelectionPass(
           pass == vtkHardwareSelector::CELL_ID_HIGH24);
   const bool composite =
     vtkCompositeDataSet::SafeDownCast(this->GetInputDataObject(0, 0)) != nullptr;
+  // The process pass's code for a process id from the data (-1: none, the prop's code then), and
+  // an id pass's 24 bits of an id, low or high.
+  auto processCode = [propCode](double process) -> long long
+  { return process >= 0.0 && process < double(0xffffff) ? (long long)(process) + 1 : propCode; };
+  auto idCode = [](vtkIdType id, bool high) -> long long
+  { return (long long)((high ? id >> 24 : id) & 0xffffff); };
+  // The window-depth conversion of this view, for the codes' depth and the points' claims.
+  vtkMatrix4x4* projection =
+    renderer->GetActiveCamera()->GetProjectionTransformMatrix(double(size[0]) / size[1], -1.0, 1.0);
+  double zNdc[4] = { projection->GetElement(2, 2), projection->GetElement(2, 3),
+    projection->GetElement(3, 2), projection->GetElement(3, 3) };
 
   // The arrays each leaf offers, looked up once a pass.
   struct LeafArrays
@@ -373,14 +384,11 @@ void vtkScanlinePolyDataMapper::RenderSelectionPass(
     }
     const std::size_t leaf = this->Bridge->LeafOf(triangle);
     const LeafArrays& a = arrays[leaf];
-    vtkIdType cell = triangleCells[triangle];
-    if (a.CellIds)
+    const vtkIdType cell =
+      a.CellIds ? SelectionId(a.CellIds, triangleCells[triangle]) : triangleCells[triangle];
+    if (cell < 0)
     {
-      cell = SelectionId(a.CellIds, cell);
-      if (cell < 0)
-      {
-        return -1;
-      }
+      return -1; // drawn in no pass
     }
     maxCell = std::max(maxCell, cell);
     switch (pass)
@@ -412,12 +420,11 @@ void vtkScanlinePolyDataMapper::RenderSelectionPass(
             process = a.PointProcess->GetComponent(cellPoints->GetId(0), 0);
           }
         }
-        return process >= 0.0 && process < double(0xffffff) ? (long long)(process) + 1 : propCode;
+        return processCode(process);
       }
       case vtkHardwareSelector::CELL_ID_LOW24:
-        return cell >= 0 ? (long long)(cell & 0xffffff) : -1;
       case vtkHardwareSelector::CELL_ID_HIGH24:
-        return cell >= 0 ? (long long)((cell >> 24) & 0xffffff) : -1;
+        return idCode(cell, pass == vtkHardwareSelector::CELL_ID_HIGH24);
       default:
         return -1;
     }
@@ -463,10 +470,6 @@ void vtkScanlinePolyDataMapper::RenderSelectionPass(
     // other actors still hide them as they hide VTK's.
     const int pointSize = 6;
     const double windowShift = 2.0 / 65000.0;
-    vtkMatrix4x4* projection = renderer->GetActiveCamera()->GetProjectionTransformMatrix(
-      double(size[0]) / size[1], -1.0, 1.0);
-    const double zNdc[4] = { projection->GetElement(2, 2), projection->GetElement(2, 3),
-      projection->GetElement(3, 2), projection->GetElement(3, 3) };
     if (!this->Points)
     {
       this->Points.reset(new PointSelection);
@@ -519,17 +522,13 @@ void vtkScanlinePolyDataMapper::RenderSelectionPass(
           break;
         case vtkHardwareSelector::PROCESS_PASS:
         {
-          const double process =
-            byProcessArray && a.PointProcess ? a.PointProcess->GetComponent(shown.Point, 0) : -1.0;
-          pointCodes[k] =
-            process >= 0.0 && process < double(0xffffff) ? (long long)(process) + 1 : propCode;
+          pointCodes[k] = processCode(
+            byProcessArray && a.PointProcess ? a.PointProcess->GetComponent(shown.Point, 0) : -1.0);
           break;
         }
         case vtkHardwareSelector::POINT_ID_LOW24:
-          pointCodes[k] = point >= 0 ? (long long)(point & 0xffffff) : -1;
-          break;
         case vtkHardwareSelector::POINT_ID_HIGH24:
-          pointCodes[k] = point >= 0 ? (long long)((point >> 24) & 0xffffff) : -1;
+          pointCodes[k] = idCode(point, pass == vtkHardwareSelector::POINT_ID_HIGH24);
           break;
         default:
           break;
@@ -580,12 +579,8 @@ void vtkScanlinePolyDataMapper::RenderSelectionPass(
     this->SelectionImage->SetDimensions(size[0], size[1], 1);
     // The frame's own depth, shared; for a point selection the points' own.
     this->SelectionImage->GetPointData()->AddArray(depth);
-    vtkMatrix4x4* projection = renderer->GetActiveCamera()->GetProjectionTransformMatrix(
-      double(size[0]) / size[1], -1.0, 1.0);
-    double coefficients[4] = { projection->GetElement(2, 2), projection->GetElement(2, 3),
-      projection->GetElement(3, 2), projection->GetElement(3, 3) };
     this->SelectionCompositor->SetDepthWrites(!pointPicking);
-    this->SelectionCompositor->Draw(renderer, this->SelectionImage, coefficients);
+    this->SelectionCompositor->Draw(renderer, this->SelectionImage, zNdc);
     // Let go of the frame's depth: held here, it would keep the next frame from rendering into
     // its own arrays (the bridge never writes an array someone else holds), and cost a copy.
     this->SelectionImage->GetPointData()->RemoveArray("Depth");
