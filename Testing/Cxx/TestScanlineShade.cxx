@@ -76,15 +76,21 @@ void Configure(vtkScanlineShade* shade)
   shade->AddLight(light);
 }
 
+// The two images' arrays of that name hold the same bytes.
+bool SameArray(vtkImageData* a, vtkImageData* b, const char* name)
+{
+  vtkDataArray* x = a->GetPointData()->GetArray(name);
+  vtkDataArray* y = b->GetPointData()->GetArray(name);
+  return x && y && x->GetDataSize() == y->GetDataSize() &&
+    std::memcmp(
+      x->GetVoidPointer(0), y->GetVoidPointer(0), x->GetDataSize() * x->GetDataTypeSize()) == 0;
+}
+
 bool SameArrays(vtkImageData* a, vtkImageData* b)
 {
   for (const char* name : { "Intensity", "Depth", "Mask" })
   {
-    vtkDataArray* x = a->GetPointData()->GetArray(name);
-    vtkDataArray* y = b->GetPointData()->GetArray(name);
-    if (!x || !y || x->GetDataSize() != y->GetDataSize() ||
-      std::memcmp(
-        x->GetVoidPointer(0), y->GetVoidPointer(0), x->GetDataSize() * x->GetDataTypeSize()) != 0)
+    if (!SameArray(a, b, name))
       return false;
   }
   return true;
@@ -603,11 +609,7 @@ int main()
           first = image;
           continue;
         }
-        vtkDataArray* depth = image->GetPointData()->GetArray("Depth");
-        vtkDataArray* firstDepth = first->GetPointData()->GetArray("Depth");
-        CHECK(depth && firstDepth &&
-          std::memcmp(depth->GetVoidPointer(0), firstDepth->GetVoidPointer(0),
-            depth->GetDataSize() * depth->GetDataTypeSize()) == 0);
+        CHECK(SameArray(image, first, "Depth"));
       }
   }
 
